@@ -1,0 +1,102 @@
+// graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--gamma G] [--h H] [--h-fraction F] [--method fast|reference]
+//              [--threads N] [--max-iterations N] [--no-links]
+// Fits the skeleton's bones into the mesh and writes the result document (docs/formats.md). Any failure: one line
+// on stderr and a non-zero exit code.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "graphcvt/fit_bones.h"
+#include "graphcvt/mesh_io.h"
+#include "graphcvt/skeleton_json.h"
+
+namespace {
+
+constexpr const char* usage =
+    "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--gamma G] [--h H] [--h-fraction F]\n"
+    "                    [--method fast|reference] [--threads N] [--max-iterations N] [--no-links]\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Arguments {
+  std::string mesh, skeleton, output;
+  graphcvt::FitOptions options;
+  graphcvt::SkeletonOptions skeleton_options;
+};
+
+double parse_number(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(value)) throw UsageError(flag + " needs a number, got '" + text + "'");
+  return value;
+}
+
+Arguments parse_arguments(int argc, char** argv) {
+  Arguments args;
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(flag + " needs a value");
+      return argv[++i];
+    };
+    if (flag == "-h" || flag == "--help") {
+      std::cout << usage;
+      std::exit(0);
+    } else if (flag == "-o" || flag == "--output") args.output = value();
+    else if (flag == "--gamma") args.options.gamma = parse_number(flag, value());
+    else if (flag == "--h") args.options.h = parse_number(flag, value());
+    else if (flag == "--h-fraction") args.options.h_fraction = parse_number(flag, value());
+    else if (flag == "--method") args.options.method = graphcvt::clip_method_from_name(value());
+    else if (flag == "--threads") args.options.threads = static_cast<int>(parse_number(flag, value()));
+    else if (flag == "--max-iterations") args.options.max_iterations = static_cast<int>(parse_number(flag, value()));
+    else if (flag == "--no-links") args.skeleton_options.link_unconnected = false;
+    else if (!flag.empty() && flag[0] == '-') throw UsageError("unknown option " + flag);
+    else positional.push_back(flag);
+  }
+  if (positional.size() != 2) throw UsageError("expected MESH and SKELETON.json");
+  if (args.options.h < 0) throw UsageError("--h must be positive");
+  args.mesh = positional[0];
+  args.skeleton = positional[1];
+  return args;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Arguments args = parse_arguments(argc, argv);
+    const graphcvt::MeshFile mesh = graphcvt::read_mesh(args.mesh);
+    const std::vector<graphcvt::Bone> bones = graphcvt::read_skeleton_json(args.skeleton);
+    const graphcvt::BoneFitResult result = graphcvt::fit_bones(mesh.V, mesh.T, bones, args.options, args.skeleton_options);
+    const std::string document = graphcvt::bone_fit_result_json(result);
+    if (args.output.empty()) {
+      std::cout << document << '\n';
+    } else {
+      std::ofstream out(args.output);
+      out << document << '\n';
+      if (!out) throw std::runtime_error("cannot write '" + args.output + "'");
+    }
+    for (const std::string& warning : result.fit.warnings) std::cerr << "graphcvt-fit: warning: " << warning << '\n';
+    std::cerr << "graphcvt-fit: fitted " << result.group_names.size() << " bones, " << result.fit.samples.rows()
+              << " samples, " << result.fit.iterations << " iterations in " << result.fit.seconds << " s\n";
+    return 0;
+  } catch (const UsageError& e) {
+    std::cerr << "graphcvt-fit: error: " << e.what() << '\n' << usage;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "graphcvt-fit: error: " << e.what() << '\n';
+    return 1;
+  }
+}

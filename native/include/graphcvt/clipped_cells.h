@@ -1,0 +1,20 @@
+// Clipped Voronoi cells Vor(p_k) ∩ Omega of a point set, computed in parallel with a deterministic result.
+#pragma once
+
+#include <vector>
+
+#include "graphcvt/cell_moments.h"
+#include "graphcvt/domain.h"
+
+namespace graphcvt {
+
+enum class ClipMethod { fast, reference };
+
+// @throws std::invalid_argument for an unknown name
+ClipMethod clip_method_from_name(const std::string& name);
+
+// One CellMoments per point of P. Coincident points share their cell equally.
+// @param[in] threads  0 = all cores; the result has the same bits for any thread count
+std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads = 0);
+
+}  // namespace graphcvt

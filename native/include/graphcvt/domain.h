@@ -1,0 +1,35 @@
+// The domain Omega: the inside of a triangle soup, prepared once for clipping.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graphcvt/types.h"
+
+namespace graphcvt {
+
+// A triangle soup made ready for clipping: validated, faces turned outward, triangles flattened to corner
+// coordinates (9 doubles per triangle) so that the clippers read them without indirection.
+struct Domain {
+  std::vector<double> corners;  // #T*9: a0 a1 a2 b0 b1 b2 c0 c1 c2 per triangle, outward orientation
+  double volume = 0;            // |Omega| = sum det(a,b,c)/6, positive
+  bool flipped = false;         // the input faced inward and was turned outward
+  Vec3 bbox_min, bbox_max;      // bounding box of the vertices that triangles use
+  std::vector<std::string> warnings;
+
+  std::size_t triangle_count() const { return corners.size() / 9; }
+  double bbox_diagonal() const { return (bbox_max - bbox_min).norm(); }
+};
+
+// Checks the soup (finite coordinates, indices in range, at least one triangle) and computes |Omega|.
+// A soup whose signed volume is negative faces inward: it is flipped and a warning says so. A soup that encloses
+// about no volume (|vol| <= 1e-9 diag^3) is refused. Degenerate triangles are kept: they add nothing.
+// @param[in] V  #V by 3 vertex positions
+// @param[in] T  #T by 3 vertex indices
+// @throws std::invalid_argument naming the problem
+Domain prepare_domain(const Points& V, const Triangles& T);
+
+// The signed volume sum det(a,b,c)/6 of a soup (positive for outward faces); no validation.
+double signed_volume(const Points& V, const Triangles& T);
+
+}  // namespace graphcvt

@@ -1,0 +1,55 @@
+// Fitting a graph into a triangle soup: L-BFGS on F (Eq. 6) with fixed lambdas, re-sampled between runs until
+// the sample counts settle (paper section 4).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "graphcvt/clipped_cells.h"
+#include "graphcvt/sampling.h"
+#include "graphcvt/types.h"
+
+namespace graphcvt {
+
+struct FitOptions {
+  double gamma = 0.02;             // regularisation weight (Eq. 6), 3D default of the paper
+  bool keep_rest_shape = false;    // measure R from the starting graph's Laplacian (regularisation.h)
+  double h = 0;                    // sampling interval in mesh units; <= 0: h_fraction of the bbox diagonal
+  double h_fraction = 0.02;        // section 4.1
+  std::vector<int> fixed_joints;   // joints that do not move
+  int max_iterations = 200;        // L-BFGS iterations per round
+  int max_rounds = 8;              // re-sampling rounds
+  double gradient_tolerance = 1e-7;  // |grad F| in normalised units (bbox diagonal 1), section 5
+  double decrease_tolerance = 1e-10; // decrease of F between iterations, normalised units
+  ClipMethod method = ClipMethod::fast;
+  int threads = 0;                 // 0 = all cores
+  // Called after each L-BFGS iteration with (round, iteration, F in caller units); returning false cancels.
+  std::function<bool(int, int, double)> progress;
+};
+
+struct FitResult {
+  Points joints;                   // fitted X*, caller's units
+  Points samples;                  // final samples
+  std::vector<int> sample_edge;    // segment of each sample
+  std::vector<double> sample_lambda;
+  std::vector<double> sample_mass; // m_k of each sample's clipped cell
+  Points sample_centroid;          // c_k
+  std::vector<int> vertex_labels;  // segment of the nearest sample, per mesh vertex
+  int iterations = 0;              // L-BFGS iterations over all rounds
+  int evaluations = 0;             // F + grad F evaluations
+  int rounds = 0;
+  std::vector<double> energy_history;         // F after each iteration, caller's units
+  std::vector<double> gradient_norm_history;  // |grad F| after each iteration, caller's units
+  double volume = 0;               // |Omega|
+  bool flipped = false;            // the soup faced inward and was flipped
+  bool cancelled = false;
+  std::vector<std::string> warnings;
+  double seconds = 0;
+};
+
+// @throws std::invalid_argument for bad input (naming the problem), std::runtime_error if the fit cannot proceed
+FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const Segments& E,
+                    const FitOptions& options = {});
+
+}  // namespace graphcvt

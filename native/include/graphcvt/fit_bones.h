@@ -1,0 +1,25 @@
+// Fitting an armature: bones to graph, fit, graph back to bones, and a bone for every mesh vertex.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graphcvt/fit.h"
+#include "graphcvt/skeleton.h"
+
+namespace graphcvt {
+
+struct BoneFitResult {
+  std::vector<std::string> names;                 // every input bone, in input order
+  std::vector<std::pair<Vec3, Vec3>> head_tail;   // new (head, tail) per input bone
+  std::vector<std::string> group_names;           // the fitted bones, which receive vertex groups
+  std::vector<int> vertex_labels;                 // per mesh vertex: index into group_names
+  FitResult fit;                                  // the graph fit underneath
+  SkeletonGraph graph;
+};
+
+// @throws std::invalid_argument for bad bones or mesh, or when no bone can be fitted
+BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones,
+                        const FitOptions& options = {}, const SkeletonOptions& skeleton_options = {});
+
+}  // namespace graphcvt

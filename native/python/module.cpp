@@ -1,0 +1,312 @@
+// Python module `graphcvt`: numpy in, numpy out; the GIL is released while the engine works; C++ errors become
+// ValueError (bad input, std::invalid_argument) or RuntimeError with the same message.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "graphcvt/clipped_cells.h"
+#include "graphcvt/domain.h"
+#include "graphcvt/energy.h"
+#include "graphcvt/fit.h"
+#include "graphcvt/fit_bones.h"
+#include "graphcvt/graph.h"
+#include "graphcvt/sampling.h"
+
+namespace py = pybind11;
+using namespace graphcvt;
+
+namespace {
+
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+
+Points to_points(const DoubleArray& a, const char* name) {
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw std::invalid_argument(std::string(name) + " must be an array of shape (n, 3)");
+  return Eigen::Map<const Points>(a.data(), a.shape(0), 3);
+}
+
+template <typename Matrix>
+Matrix to_indices(const IndexArray& a, const char* name) {
+  constexpr int columns = Matrix::ColsAtCompileTime;
+  if (a.ndim() != 2 || a.shape(1) != columns)
+    throw std::invalid_argument(std::string(name) + " must be an integer array of shape (n, " + std::to_string(columns) + ")");
+  Matrix m(a.shape(0), columns);
+  const std::int64_t* data = a.data();
+  for (py::ssize_t i = 0; i < a.size(); ++i) {
+    if (data[i] < std::numeric_limits<int>::min() || data[i] > std::numeric_limits<int>::max())
+      throw std::invalid_argument(std::string(name) + " has an index out of range: " + std::to_string(data[i]));
+    m.data()[i] = static_cast<int>(data[i]);
+  }
+  return m;
+}
+
+template <typename T>
+py::array_t<T> to_numpy(const std::vector<T>& v) {
+  py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+Samples to_samples(const IndexArray& edge, const DoubleArray& lambda, Eigen::Index segment_count) {
+  if (edge.ndim() != 1 || lambda.ndim() != 1 || edge.shape(0) != lambda.shape(0))
+    throw std::invalid_argument("sample_edge and sample_lambda must be 1-D arrays of the same length");
+  Samples samples;
+  for (py::ssize_t k = 0; k < edge.shape(0); ++k) {
+    const std::int64_t e = edge.data()[k];
+    const double l = lambda.data()[k];
+    if (e < 0 || e >= segment_count)
+      throw std::invalid_argument("sample " + std::to_string(k) + " has segment index " + std::to_string(e) + " out of range");
+    if (!(l >= 0 && l <= 1)) throw std::invalid_argument("sample " + std::to_string(k) + " has lambda outside [0, 1]");
+    samples.edge.push_back(static_cast<int>(e));
+    samples.lambda.push_back(l);
+  }
+  if (samples.size() == 0) throw std::invalid_argument("no samples");
+  return samples;
+}
+
+// Python progress callback -> native one: called with the GIL held; an exception it raises cancels the fit and
+// is raised again to the caller.
+struct ProgressBridge {
+  std::optional<py::function> callback;
+  std::optional<py::error_already_set> error;
+
+  std::function<bool(int, int, double)> native() {
+    if (!callback) return {};
+    return [this](int round, int iteration, double energy) {
+      py::gil_scoped_acquire gil;
+      try {
+        return py::cast<bool>((*callback)(round, iteration, energy));
+      } catch (py::error_already_set& e) {
+        error = std::move(e);
+        return false;
+      }
+    };
+  }
+  void rethrow() {
+    if (error) throw *error;
+  }
+};
+
+FitOptions fit_options(double gamma, bool keep_rest_shape, std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
+                       const std::string& method, int threads) {
+  FitOptions options;
+  options.gamma = gamma;
+  options.keep_rest_shape = keep_rest_shape;
+  if (h) {
+    if (!(std::isfinite(*h) && *h > 0)) throw std::invalid_argument("h must be finite and positive (or None)");
+    options.h = *h;
+  }
+  options.h_fraction = h_fraction;
+  options.max_iterations = max_iterations;
+  options.max_rounds = max_rounds;
+  options.method = clip_method_from_name(method);
+  options.threads = threads;
+  return options;
+}
+
+Vec3 to_vec3(const py::handle& value, const std::string& what) {
+  std::vector<double> v;
+  try {
+    v = py::cast<std::vector<double>>(value);
+  } catch (const py::cast_error&) {
+    throw std::invalid_argument(what + " must be 3 numbers");
+  }
+  if (v.size() != 3) throw std::invalid_argument(what + " must be 3 numbers");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+std::vector<Bone> to_bones(const py::list& list) {
+  std::vector<Bone> bones;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "bone " + std::to_string(i);
+    if (!py::isinstance<py::dict>(list[i])) throw std::invalid_argument(where + " must be a dict");
+    const py::dict d = list[i].cast<py::dict>();
+    for (const char* key : {"name", "head", "tail"})
+      if (!d.contains(key)) throw std::invalid_argument(where + " has no '" + key + "'");
+    Bone bone;
+    bone.name = py::str(d["name"]);
+    const std::string named = where + " ('" + bone.name + "')";
+    if (d.contains("parent") && !d["parent"].is_none()) bone.parent = py::str(d["parent"]);
+    bone.head = to_vec3(d["head"], named + " head");
+    bone.tail = to_vec3(d["tail"], named + " tail");
+    if (d.contains("connected")) bone.connected = py::bool_(d["connected"]);
+    if (d.contains("deform")) bone.deform = py::bool_(d["deform"]);
+    if (d.contains("fit")) bone.fit = py::bool_(d["fit"]);
+    bones.push_back(std::move(bone));
+  }
+  return bones;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(graphcvt, m) {
+  m.doc() = "Regularised segment CVT (Lu, Levy, Wang): fit a graph or an armature into a triangle soup";
+
+  m.def(
+      "sample",
+      [](const DoubleArray& X, const IndexArray& E, double h) {
+        const Points joints = to_points(X, "X");
+        const Segments segments = to_indices<Segments>(E, "E");
+        const Samples s = sample_graph(joints, segments, h);
+        return py::make_tuple(to_numpy(s.edge), to_numpy(s.lambda));
+      },
+      py::arg("X"), py::arg("E"), py::arg("h"),
+      "Samples every h along each segment (section 4.1): returns (sample_edge, sample_lambda), "
+      "p = lambda x_i + (1 - lambda) x_j.");
+
+  m.def(
+      "energy",
+      [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E, const IndexArray& edge,
+         const DoubleArray& lambda, double gamma, const std::string& method, int threads) {
+        const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
+        const Triangles triangles = to_indices<Triangles>(T, "T");
+        const Segments segments = to_indices<Segments>(E, "E");
+        validate_graph(joints, segments);
+        const Samples samples = to_samples(edge, lambda, segments.rows());
+        if (!(std::isfinite(gamma) && gamma >= 0)) throw std::invalid_argument("gamma must be finite and non-negative");
+        const ClipMethod clip = clip_method_from_name(method);
+        Energy energy;
+        {
+          py::gil_scoped_release release;
+          energy = evaluate_energy(prepare_domain(vertices, triangles), joints, segments, samples, gamma, clip, threads);
+        }
+        return py::make_tuple(energy.value, energy.gradient);
+      },
+      py::arg("V"), py::arg("T"), py::arg("X"), py::arg("E"), py::arg("sample_edge"), py::arg("sample_lambda"),
+      py::arg("gamma") = 0.02, py::arg("method") = "fast", py::arg("threads") = 0,
+      "F = G~ + gamma |Omega| R (Eq. 6) and dF/dX for fixed samples, in the caller's units: returns (F, grad).");
+
+  m.def(
+      "cells",
+      [](const DoubleArray& V, const IndexArray& T, const DoubleArray& P, const std::string& method, int threads) {
+        const Points vertices = to_points(V, "V"), points = to_points(P, "P");
+        const Triangles triangles = to_indices<Triangles>(T, "T");
+        const ClipMethod clip = clip_method_from_name(method);
+        std::vector<CellMoments> cells;
+        {
+          py::gil_scoped_release release;
+          cells = clipped_cells(prepare_domain(vertices, triangles), points, clip, threads);
+        }
+        std::vector<double> mass, energy;
+        Points centroid(cells.size(), 3);
+        for (std::size_t k = 0; k < cells.size(); ++k) {
+          mass.push_back(cells[k].mass);
+          energy.push_back(cells[k].energy);
+          centroid.row(k) = cells[k].centroid_or(points.row(k).transpose()).transpose();
+        }
+        py::dict result;
+        result["mass"] = to_numpy(mass);
+        result["centroid"] = centroid;
+        result["energy"] = to_numpy(energy);
+        return result;
+      },
+      py::arg("V"), py::arg("T"), py::arg("P"), py::arg("method") = "fast", py::arg("threads") = 0,
+      "Clipped Voronoi cells Vor(p) ∩ Omega of points P among themselves: dict(mass, centroid, energy).");
+
+  py::class_<FitResult>(m, "FitResult")
+      .def_readonly("joints", &FitResult::joints)
+      .def_readonly("samples", &FitResult::samples)
+      .def_property_readonly("sample_edge", [](const FitResult& r) { return to_numpy(r.sample_edge); })
+      .def_property_readonly("sample_lambda", [](const FitResult& r) { return to_numpy(r.sample_lambda); })
+      .def_property_readonly("sample_mass", [](const FitResult& r) { return to_numpy(r.sample_mass); })
+      .def_readonly("sample_centroid", &FitResult::sample_centroid)
+      .def_property_readonly("vertex_labels", [](const FitResult& r) { return to_numpy(r.vertex_labels); })
+      .def_readonly("iterations", &FitResult::iterations)
+      .def_readonly("evaluations", &FitResult::evaluations)
+      .def_readonly("rounds", &FitResult::rounds)
+      .def_property_readonly("energy_history", [](const FitResult& r) { return to_numpy(r.energy_history); })
+      .def_property_readonly("gradient_norm_history", [](const FitResult& r) { return to_numpy(r.gradient_norm_history); })
+      .def_readonly("volume", &FitResult::volume)
+      .def_readonly("flipped", &FitResult::flipped)
+      .def_readonly("cancelled", &FitResult::cancelled)
+      .def_readonly("warnings", &FitResult::warnings)
+      .def_readonly("seconds", &FitResult::seconds);
+
+  m.def(
+      "fit",
+      [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E, double gamma,
+         bool keep_rest_shape, std::optional<double> h, double h_fraction, std::optional<std::vector<int>> fixed, int max_iterations,
+         int max_rounds, const std::string& method, int threads, std::optional<py::function> progress) {
+        const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
+        const Triangles triangles = to_indices<Triangles>(T, "T");
+        const Segments segments = to_indices<Segments>(E, "E");
+        FitOptions options = fit_options(gamma, keep_rest_shape, h, h_fraction, max_iterations, max_rounds, method, threads);
+        if (fixed) options.fixed_joints = *fixed;
+        ProgressBridge bridge{progress, {}};
+        options.progress = bridge.native();
+        FitResult result;
+        {
+          py::gil_scoped_release release;
+          result = fit_graph(vertices, triangles, joints, segments, options);
+        }
+        bridge.rethrow();
+        return result;
+      },
+      py::arg("V"), py::arg("T"), py::arg("X"), py::arg("E"), py::arg("gamma") = 0.02, py::arg("keep_rest_shape") = false, py::arg("h") = py::none(),
+      py::arg("h_fraction") = 0.02, py::arg("fixed") = py::none(), py::arg("max_iterations") = 200,
+      py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0, py::arg("progress") = py::none(),
+      "Fits graph (X, E) into the soup (V, T) by minimising F (Eq. 6) with L-BFGS; h in mesh units "
+      "(None: h_fraction of the bbox diagonal); fixed: joints that stay put; progress(round, iteration, F) -> bool.");
+
+  m.def(
+      "fit_bones",
+      [](const DoubleArray& V, const IndexArray& T, const py::list& bone_list, double gamma, bool keep_rest_shape,
+         std::optional<double> h,
+         double h_fraction, int max_iterations, int max_rounds, const std::string& method, int threads,
+         bool link_unconnected, std::optional<py::function> progress) {
+        const Points vertices = to_points(V, "V");
+        const Triangles triangles = to_indices<Triangles>(T, "T");
+        const std::vector<Bone> bones = to_bones(bone_list);
+        FitOptions options = fit_options(gamma, keep_rest_shape, h, h_fraction, max_iterations, max_rounds, method, threads);
+        SkeletonOptions skeleton_options;
+        skeleton_options.link_unconnected = link_unconnected;
+        ProgressBridge bridge{progress, {}};
+        options.progress = bridge.native();
+        BoneFitResult result;
+        {
+          py::gil_scoped_release release;
+          result = fit_bones(vertices, triangles, bones, options, skeleton_options);
+        }
+        bridge.rethrow();
+        py::dict out, placed;
+        for (std::size_t b = 0; b < result.names.size(); ++b)
+          placed[py::str(result.names[b])] = py::make_tuple(Vec3(result.head_tail[b].first), Vec3(result.head_tail[b].second));
+        out["bones"] = placed;
+        out["bone_names"] = result.group_names;
+        out["vertex_labels"] = to_numpy(result.vertex_labels);
+        out["iterations"] = result.fit.iterations;
+        out["evaluations"] = result.fit.evaluations;
+        out["rounds"] = result.fit.rounds;
+        out["energy"] = result.fit.energy_history.empty() ? 0.0 : result.fit.energy_history.back();
+        out["energy_history"] = to_numpy(result.fit.energy_history);
+        out["gradient_norm_history"] = to_numpy(result.fit.gradient_norm_history);
+        out["samples"] = result.fit.samples;
+        out["joints"] = result.fit.joints;
+        out["initial_joints"] = result.graph.joints;
+        out["segments"] = result.graph.segments;
+        out["segment_bone"] = to_numpy(result.graph.segment_bone);
+        out["segment_is_link"] = std::vector<bool>(result.graph.segment_is_link);
+        out["seconds"] = result.fit.seconds;
+        out["volume"] = result.fit.volume;
+        out["flipped"] = result.fit.flipped;
+        out["warnings"] = result.fit.warnings;
+        out["cancelled"] = result.fit.cancelled;
+        return out;
+      },
+      py::arg("V"), py::arg("T"), py::arg("bones"), py::arg("gamma") = 0.02, py::arg("keep_rest_shape") = false, py::arg("h") = py::none(),
+      py::arg("h_fraction") = 0.02, py::arg("max_iterations") = 200, py::arg("max_rounds") = 8,
+      py::arg("method") = "fast", py::arg("threads") = 0, py::arg("link_unconnected") = true,
+      py::arg("progress") = py::none(),
+      "Fits an armature given as a list of dicts {name, parent, head, tail, connected, deform, fit}: returns "
+      "dict(bones={name: (head, tail)}, bone_names, vertex_labels (index into bone_names), iterations, energy, ...).");
+}

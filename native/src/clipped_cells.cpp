@@ -1,0 +1,72 @@
+#include "graphcvt/clipped_cells.h"
+
+#include <omp.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "graphcvt/clip_fast.h"
+#include "graphcvt/clip_reference.h"
+#include "graphcvt/voronoi_neighbours.h"
+
+namespace graphcvt {
+
+ClipMethod clip_method_from_name(const std::string& name) {
+  if (name == "fast") return ClipMethod::fast;
+  if (name == "reference") return ClipMethod::reference;
+  throw std::invalid_argument("unknown clipping method '" + name + "' (use 'fast' or 'reference')");
+}
+
+namespace {
+
+std::vector<BisectorPlane> site_planes(const Points& P, const VoronoiNeighbours& voronoi, int site) {
+  const Vec3 p = P.row(voronoi.site_point[site]);
+  std::vector<BisectorPlane> planes;
+  planes.reserve(voronoi.site_neighbours[site].size());
+  for (int neighbour : voronoi.site_neighbours[site]) planes.emplace_back(p, Vec3(P.row(voronoi.site_point[neighbour])));
+  return planes;
+}
+
+}  // namespace
+
+std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads) {
+  if (P.rows() == 0) throw std::invalid_argument("no points to compute cells for");
+  const VoronoiNeighbours voronoi = voronoi_neighbours(P);
+  const int site_count = static_cast<int>(voronoi.site_point.size());
+  std::vector<CellMoments> site_cells(site_count);
+  const int thread_count = threads > 0 ? threads : omp_get_max_threads();
+
+  // Each cell is computed by one thread into its own slot and nothing is summed across threads, so the result
+  // has the same bits for any thread count.
+  std::string error;
+#pragma omp parallel num_threads(thread_count)
+  {
+    FastClipScratch scratch;
+#pragma omp for schedule(dynamic, 1)
+    for (int site = 0; site < site_count; ++site) {
+      try {
+        const Vec3 p = P.row(voronoi.site_point[site]);
+        const std::vector<BisectorPlane> planes = site_planes(P, voronoi, site);
+        site_cells[site] = method == ClipMethod::fast ? clip_cell_fast(domain, p, planes, scratch)
+                                                      : clip_cell_reference(domain, p, planes);
+      } catch (const std::exception& e) {
+#pragma omp critical
+        error = e.what();
+      }
+    }
+  }
+  if (!error.empty()) throw std::runtime_error("clipping a Voronoi cell failed: " + error);
+
+  // Coincident points split their shared cell equally.
+  std::vector<CellMoments> cells(P.rows());
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const int site = voronoi.site_of_point[i];
+    const double share = 1.0 / voronoi.site_multiplicity[site];
+    cells[i].mass = site_cells[site].mass * share;
+    cells[i].first_moment = site_cells[site].first_moment * share;
+    cells[i].energy = site_cells[site].energy * share;
+  }
+  return cells;
+}
+
+}  // namespace graphcvt

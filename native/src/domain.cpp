@@ -1,0 +1,66 @@
+#include "graphcvt/domain.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace graphcvt {
+
+double signed_volume(const Points& V, const Triangles& T) {
+  double six_volume = 0;
+  for (Eigen::Index t = 0; t < T.rows(); ++t) {
+    const Vec3 a = V.row(T(t, 0)), b = V.row(T(t, 1)), c = V.row(T(t, 2));
+    six_volume += a.dot(b.cross(c));
+  }
+  return six_volume / 6.0;
+}
+
+namespace {
+
+void check_soup(const Points& V, const Triangles& T) {
+  if (V.rows() == 0) throw std::invalid_argument("mesh has no vertices");
+  if (T.rows() == 0) throw std::invalid_argument("mesh has no triangles");
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    if (!V.row(i).allFinite())
+      throw std::invalid_argument("mesh vertex " + std::to_string(i) + " has a non-finite coordinate");
+  for (Eigen::Index t = 0; t < T.rows(); ++t)
+    for (int c = 0; c < 3; ++c)
+      if (T(t, c) < 0 || T(t, c) >= V.rows())
+        throw std::invalid_argument("mesh triangle " + std::to_string(t) + " has vertex index " +
+                                    std::to_string(T(t, c)) + " out of range [0, " + std::to_string(V.rows()) + ")");
+}
+
+}  // namespace
+
+Domain prepare_domain(const Points& V, const Triangles& T) {
+  check_soup(V, T);
+  Domain domain;
+  domain.bbox_min = Vec3::Constant(INFINITY);
+  domain.bbox_max = Vec3::Constant(-INFINITY);
+  for (Eigen::Index t = 0; t < T.rows(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      domain.bbox_min = domain.bbox_min.cwiseMin(V.row(T(t, c)).transpose());
+      domain.bbox_max = domain.bbox_max.cwiseMax(V.row(T(t, c)).transpose());
+    }
+  const double diagonal = domain.bbox_diagonal();
+  const double volume = signed_volume(V, T);
+  if (!(std::abs(volume) > 1e-9 * diagonal * diagonal * diagonal))
+    throw std::invalid_argument("mesh encloses no volume (signed volume " + std::to_string(volume) +
+                                "): it must be a closed surface, or a soup of closed pieces");
+  domain.flipped = volume < 0;
+  domain.volume = std::abs(volume);
+  if (domain.flipped)
+    domain.warnings.push_back("mesh faces inward (negative volume); its triangles were flipped");
+
+  // Flipping swaps two corners, which reverses every triangle's orientation.
+  const int second = domain.flipped ? 2 : 1, third = domain.flipped ? 1 : 2;
+  domain.corners.resize(static_cast<std::size_t>(T.rows()) * 9);
+  for (Eigen::Index t = 0; t < T.rows(); ++t) {
+    const int corner_vertex[3] = {T(t, 0), T(t, second), T(t, third)};
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) domain.corners[t * 9 + c * 3 + k] = V(corner_vertex[c], k);
+  }
+  return domain;
+}
+
+}  // namespace graphcvt

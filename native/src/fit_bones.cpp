@@ -1,0 +1,26 @@
+#include "graphcvt/fit_bones.h"
+
+namespace graphcvt {
+
+BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones,
+                        const FitOptions& options, const SkeletonOptions& skeleton_options) {
+  validate_bones(bones);
+  BoneFitResult result;
+  result.graph = skeleton_to_graph(bones, skeleton_options);
+  result.fit = fit_graph(V, T, result.graph.joints, result.graph.segments, options);
+  const Points& joints = result.fit.cancelled ? result.graph.joints : result.fit.joints;
+  result.head_tail = graph_to_bones(bones, result.graph, joints);
+
+  // Vertex groups go to the fitted bones; a link's cells belong to the ancestor it hangs from.
+  std::vector<int> group_of_bone(bones.size(), -1);
+  for (int b : result.graph.fitted_bones) {
+    group_of_bone[b] = static_cast<int>(result.group_names.size());
+    result.group_names.push_back(bones[b].name);
+  }
+  for (const Bone& bone : bones) result.names.push_back(bone.name);
+  result.vertex_labels.reserve(result.fit.vertex_labels.size());
+  for (int segment : result.fit.vertex_labels) result.vertex_labels.push_back(group_of_bone[result.graph.segment_bone[segment]]);
+  return result;
+}
+
+}  // namespace graphcvt

@@ -1,0 +1,125 @@
+// Triangle soups from mesh files: CGAL reads the polygons, we check them and split them into triangles.
+#include "graphcvt/mesh_io.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace graphcvt {
+namespace {
+
+using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
+using Polygon = std::vector<std::size_t>;
+
+std::runtime_error mesh_error(const std::string& path, const std::string& problem) {
+  return std::runtime_error("cannot read mesh '" + path + "': " + problem);
+}
+
+// Lower-case extension without the dot, the way CGAL picks its reader.
+std::string extension_of(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty()) ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+void check_readable(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw mesh_error(path, "file does not exist");
+  if (std::filesystem::is_directory(path, error)) throw mesh_error(path, "is a directory, not a file");
+  if (!std::ifstream(path)) throw mesh_error(path, "file cannot be opened");
+}
+
+std::string format_name(const std::string& ext) {
+  std::string name = ext;
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::toupper(c); });
+  return name;
+}
+
+// CGAL's OBJ check lets an index one past the last vertex through, so every index is checked here.
+void check_indices(const std::string& path, const std::vector<Polygon>& polygons, std::size_t vertex_count) {
+  for (std::size_t f = 0; f < polygons.size(); ++f)
+    for (const std::size_t v : polygons[f])
+      if (v >= vertex_count)
+        throw mesh_error(path, "polygon " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+                                   " (0-based) but there are only " + std::to_string(vertex_count) + " vertices");
+}
+
+void check_corner_counts(const std::string& path, const std::vector<Polygon>& polygons) {
+  for (std::size_t f = 0; f < polygons.size(); ++f)
+    if (polygons[f].size() < 3)
+      throw mesh_error(path, "polygon " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) +
+                                 " corners (a face needs at least 3)");
+}
+
+void read_soup(const std::string& path, const std::string& ext, std::vector<Point>& points,
+               std::vector<Polygon>& polygons) {
+  bool ok = false;
+  std::string detail;
+  try {
+    ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
+  } catch (const std::exception& e) {
+    detail = std::string(" (") + e.what() + ")";
+  }
+  if (ok) return;
+  // The readers stop with whatever they had read: a bad index there is a more useful message than the syntax.
+  check_indices(path, polygons, points.size());
+  // CGAL's OBJ reader also fails on a file without faces; say so rather than blame the syntax alone.
+  if (ext == "obj" && detail.empty() && !points.empty() && polygons.empty())
+    throw mesh_error(path, "not a valid OBJ file, or it has no faces");
+  throw mesh_error(path, "not a valid " + format_name(ext) + " file" + detail);
+}
+
+void check_points(const std::string& path, const std::vector<Point>& points) {
+  if (points.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw mesh_error(path, "too many vertices (" + std::to_string(points.size()) + ")");
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) || !std::isfinite(points[i].z()))
+      throw mesh_error(path, "vertex " + std::to_string(i) + " has a non-finite coordinate");
+}
+
+Points to_points(const std::vector<Point>& points) {
+  Points V(points.size(), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) V.row(i) << points[i].x(), points[i].y(), points[i].z();
+  return V;
+}
+
+// A polygon (c0, c1, ..., cn) becomes the fan (c0, ci, ci+1), which keeps its orientation.
+Triangles fan_triangles(const std::vector<Polygon>& polygons) {
+  Eigen::Index count = 0;
+  for (const Polygon& polygon : polygons) count += static_cast<Eigen::Index>(polygon.size()) - 2;
+  Triangles T(count, 3);
+  Eigen::Index t = 0;
+  for (const Polygon& polygon : polygons)
+    for (std::size_t i = 1; i + 1 < polygon.size(); ++i, ++t)
+      T.row(t) << static_cast<int>(polygon[0]), static_cast<int>(polygon[i]), static_cast<int>(polygon[i + 1]);
+  return T;
+}
+
+}  // namespace
+
+MeshFile read_mesh(const std::string& path) {
+  check_readable(path);
+  const std::string ext = extension_of(path);
+  if (ext != "obj" && ext != "off" && ext != "ply" && ext != "stl")
+    throw mesh_error(path, "unsupported format (use .obj, .off, .ply or .stl)");
+  std::vector<Point> points;
+  std::vector<Polygon> polygons;
+  read_soup(path, ext, points, polygons);
+  check_points(path, points);
+  check_corner_counts(path, polygons);
+  check_indices(path, polygons, points.size());
+  if (polygons.empty()) throw mesh_error(path, "no triangles");
+  return MeshFile{to_points(points), fan_triangles(polygons)};
+}
+
+}  // namespace graphcvt

@@ -1,0 +1,336 @@
+// Bones to a graph of joints and segments, and fitted joints back to bones (DESIGN.md "Armature to graph").
+#include "graphcvt/skeleton.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+namespace graphcvt {
+namespace {
+
+// Ends closer than this fraction of the armature size are one joint (DESIGN.md).
+constexpr double kMergeFraction = 1e-6;
+
+std::string bone_label(const Bone& bone) { return "bone '" + bone.name + "'"; }
+
+void check_names(const std::vector<Bone>& bones) {
+  std::unordered_map<std::string, std::size_t> first_index;
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    if (bones[b].name.empty()) throw std::invalid_argument("bone " + std::to_string(b) + " has an empty name");
+    const auto [it, inserted] = first_index.emplace(bones[b].name, b);
+    if (!inserted)
+      throw std::invalid_argument(bone_label(bones[b]) + " appears twice (bones " + std::to_string(it->second) +
+                                  " and " + std::to_string(b) + ")");
+  }
+}
+
+void check_finite_ends(const std::vector<Bone>& bones) {
+  for (const Bone& bone : bones) {
+    if (!bone.head.allFinite()) throw std::invalid_argument(bone_label(bone) + " has a non-finite head");
+    if (!bone.tail.allFinite()) throw std::invalid_argument(bone_label(bone) + " has a non-finite tail");
+  }
+}
+
+// Index of every bone's parent, -1 for a root; a parent that is not in the list is -2.
+// Names must be unique (check_names) for this to be meaningful.
+std::vector<int> parent_indices(const std::vector<Bone>& bones) {
+  std::unordered_map<std::string, int> index_of;
+  for (std::size_t b = 0; b < bones.size(); ++b) index_of.emplace(bones[b].name, static_cast<int>(b));
+  std::vector<int> parents(bones.size(), -1);
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    if (bones[b].parent.empty()) continue;
+    const auto it = index_of.find(bones[b].parent);
+    parents[b] = it == index_of.end() ? -2 : it->second;
+  }
+  return parents;
+}
+
+void check_parents_exist(const std::vector<Bone>& bones, const std::vector<int>& parents) {
+  for (std::size_t b = 0; b < bones.size(); ++b)
+    if (parents[b] == -2)
+      throw std::invalid_argument(bone_label(bones[b]) + " has parent '" + bones[b].parent + "', which does not exist");
+}
+
+// "'A' -> 'B' -> 'A'" for the cycle through `member`, starting at its first bone in input order.
+std::string describe_cycle(const std::vector<Bone>& bones, const std::vector<int>& parents, int member) {
+  int first = member;
+  for (int b = parents[member]; b != member; b = parents[b]) first = std::min(first, b);
+  std::string text = "'" + bones[first].name + "'";
+  for (int b = parents[first]; b != first; b = parents[b]) text += " -> '" + bones[b].name + "'";
+  return text + " -> '" + bones[first].name + "'";
+}
+
+// Walking up from any bone must reach a root within #bones steps; otherwise the walk is inside a cycle.
+void check_no_cycle(const std::vector<Bone>& bones, const std::vector<int>& parents) {
+  const std::size_t n = bones.size();
+  for (std::size_t b = 0; b < n; ++b) {
+    int current = static_cast<int>(b);
+    for (std::size_t steps = 0; current >= 0; ++steps) {
+      if (steps > n)
+        throw std::invalid_argument("bones form a cycle of parents: " + describe_cycle(bones, parents, current));
+      current = parents[current];
+    }
+  }
+}
+
+// Diagonal of the bounding box of all heads and tails; 1 for an armature that is a single point.
+double armature_size(const std::vector<Bone>& bones) {
+  Vec3 lo = bones.front().head, hi = bones.front().head;
+  for (const Bone& bone : bones) {
+    lo = lo.cwiseMin(bone.head).cwiseMin(bone.tail);
+    hi = hi.cwiseMax(bone.head).cwiseMax(bone.tail);
+  }
+  const double size = (hi - lo).norm();
+  return size > 0 ? size : 1.0;
+}
+
+std::vector<bool> fitted_flags(const std::vector<Bone>& bones, double tol) {
+  std::vector<bool> fitted(bones.size());
+  for (std::size_t b = 0; b < bones.size(); ++b)
+    fitted[b] = bones[b].fit && bones[b].deform && (bones[b].tail - bones[b].head).norm() > tol;
+  return fitted;
+}
+
+[[noreturn]] void throw_nothing_to_fit(const std::vector<Bone>& bones, double tol) {
+  int not_deform = 0, left_out = 0, too_short = 0;
+  for (const Bone& bone : bones) {
+    if (!bone.deform)
+      ++not_deform;
+    else if (!bone.fit)
+      ++left_out;
+    else if ((bone.tail - bone.head).norm() <= tol)
+      ++too_short;
+  }
+  throw std::invalid_argument("no bone to fit: need deform bones with fit set and non-zero length; of " +
+                              std::to_string(bones.size()) + " bones, " + std::to_string(not_deform) +
+                              " are not deform bones, " + std::to_string(left_out) + " are left out of the fit and " +
+                              std::to_string(too_short) + " have (nearly) zero length");
+}
+
+int nearest_fitted_ancestor(int bone, const std::vector<int>& parents, const std::vector<bool>& fitted) {
+  for (int a = parents[bone]; a >= 0; a = parents[a])
+    if (fitted[a]) return a;
+  return -1;
+}
+
+// Joints as bone ends, merging an end into the nearest joint within `tol`; a joint keeps the position of the
+// first end that created it, so the result depends only on the input order.
+class JointMerger {
+ public:
+  explicit JointMerger(double tol) : tol_(tol) {}
+
+  // Joint of point p, never `excluded` (so a bone's tail cannot fall onto its own head joint).
+  int joint_of(const Vec3& p, int excluded = -1) {
+    int best = -1;
+    double best_distance = 0;
+    for (std::size_t j = 0; j < positions_.size(); ++j) {
+      const double d = (positions_[j] - p).norm();
+      // strictly nearer, so that ties go to the earlier joint
+      if (static_cast<int>(j) != excluded && d <= tol_ && (best < 0 || d < best_distance)) {
+        best = static_cast<int>(j);
+        best_distance = d;
+      }
+    }
+    if (best >= 0) return best;
+    positions_.push_back(p);
+    return static_cast<int>(positions_.size()) - 1;
+  }
+
+  Points points() const {
+    Points P(positions_.size(), 3);
+    for (std::size_t j = 0; j < positions_.size(); ++j) P.row(j) = positions_[j].transpose();
+    return P;
+  }
+
+ private:
+  double tol_;
+  std::vector<Vec3> positions_;
+};
+
+// Segments without self-loops or repeats of an unordered joint pair (validate_graph rejects both).
+class SegmentList {
+ public:
+  void add(int a, int b, int bone, bool is_link) {
+    if (a == b || !seen_.insert({std::min(a, b), std::max(a, b)}).second) return;
+    ends_.emplace_back(a, b);
+    bone_.push_back(bone);
+    is_link_.push_back(is_link);
+  }
+
+  void write_to(SkeletonGraph& graph) const {
+    graph.segments.resize(ends_.size(), 2);
+    for (std::size_t e = 0; e < ends_.size(); ++e) graph.segments.row(e) << ends_[e].first, ends_[e].second;
+    graph.segment_bone = bone_;
+    graph.segment_is_link = is_link_;
+  }
+
+ private:
+  std::set<std::pair<int, int>> seen_;
+  std::vector<std::pair<int, int>> ends_;
+  std::vector<int> bone_;
+  std::vector<bool> is_link_;
+};
+
+// A child not glued to its fitted ancestor A still belongs to A's part of the body: the link segment from A's
+// nearer end keeps the graph connected, so the fit cannot pull the child away from A (DESIGN.md).
+void add_links(const std::vector<Bone>& bones, const std::vector<int>& parents, const std::vector<bool>& fitted,
+               const SkeletonGraph& graph, SegmentList& segments) {
+  for (const int child : graph.fitted_bones) {
+    const int a = nearest_fitted_ancestor(child, parents, fitted);
+    if (a < 0) continue;
+    const int head = graph.bone_head_joint[child];
+    if (head == graph.bone_head_joint[a] || head == graph.bone_tail_joint[a]) continue;
+    const Vec3& p = bones[child].head;
+    const bool head_nearer = (bones[a].head - p).norm() < (bones[a].tail - p).norm();
+    segments.add(head_nearer ? graph.bone_head_joint[a] : graph.bone_tail_joint[a], head, a, true);
+  }
+}
+
+// Any unit vector perpendicular to the unit vector u: crossing with the coordinate axis least aligned with u
+// keeps the product well away from zero.
+Vec3 any_perpendicular(const Vec3& u) {
+  Eigen::Index least;
+  u.cwiseAbs().minCoeff(&least);
+  return u.cross(Vec3::Unit(least)).normalized();
+}
+
+// Minimal rotation taking unit u onto unit v: about u x v by the angle between them. For (nearly) opposite
+// vectors u x v is too small to give a reliable axis, and every perpendicular axis is minimal: turn u by pi
+// about one of them onto -u, then the small remaining rotation from -u onto v.
+Eigen::Matrix3d minimal_rotation(const Vec3& u, const Vec3& v) {
+  const Vec3 axis = u.cross(v);
+  const double sin_angle = axis.norm();
+  const double cos_angle = u.dot(v);
+  if (cos_angle < 0 && sin_angle < 1e-6) {
+    const Eigen::Matrix3d flip(Eigen::AngleAxisd(EIGEN_PI, any_perpendicular(u)));
+    return minimal_rotation(-u, v) * flip;
+  }
+  if (sin_angle == 0) return Eigen::Matrix3d::Identity();
+  return Eigen::Matrix3d(Eigen::AngleAxisd(std::atan2(sin_angle, cos_angle), axis / sin_angle));
+}
+
+// p -> new_head + scale * rotation * (p - old_head): the similarity a fitted bone underwent, taking its old
+// head to its new head and its old direction and length to the new ones.
+struct Similarity {
+  Vec3 old_head, new_head;
+  double scale = 1;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+
+  Vec3 apply(const Vec3& p) const { return new_head + scale * (rotation * (p - old_head)); }
+};
+
+// The old bone has length > tol (it was fitted); a new bone of zero length collapses its followers onto its head
+// without turning them.
+Similarity similarity_of_change(const Vec3& old_head, const Vec3& old_tail, const Vec3& new_head,
+                                const Vec3& new_tail) {
+  Similarity s;
+  s.old_head = old_head;
+  s.new_head = new_head;
+  const Vec3 old_direction = old_tail - old_head, new_direction = new_tail - new_head;
+  s.scale = new_direction.norm() / old_direction.norm();
+  if (new_direction.norm() > 0) s.rotation = minimal_rotation(old_direction.normalized(), new_direction.normalized());
+  return s;
+}
+
+void check_graph_matches(const std::vector<Bone>& bones, const SkeletonGraph& graph, const Points& fitted_joints) {
+  if (graph.bone_head_joint.size() != bones.size() || graph.bone_tail_joint.size() != bones.size() ||
+      graph.carrier.size() != bones.size())
+    throw std::invalid_argument("graph_to_bones: the graph was built from " +
+                                std::to_string(graph.bone_head_joint.size()) + " bones, not " +
+                                std::to_string(bones.size()));
+  if (fitted_joints.rows() != graph.joints.rows())
+    throw std::invalid_argument("graph_to_bones: " + std::to_string(fitted_joints.rows()) +
+                                " fitted joints for a graph of " + std::to_string(graph.joints.rows()));
+  if (!fitted_joints.allFinite()) throw std::invalid_argument("graph_to_bones: a fitted joint is not finite");
+}
+
+}  // namespace
+
+void validate_bones(const std::vector<Bone>& bones) {
+  if (bones.empty()) throw std::invalid_argument("no bones");
+  check_names(bones);
+  check_finite_ends(bones);
+  const std::vector<int> parents = parent_indices(bones);
+  check_parents_exist(bones, parents);
+  check_no_cycle(bones, parents);
+}
+
+std::vector<int> parents_first_order(const std::vector<Bone>& bones) {
+  validate_bones(bones);
+  const std::vector<int> parents = parent_indices(bones);
+  std::vector<int> order;
+  std::vector<bool> placed(bones.size(), false);
+  std::vector<int> chain;
+  // Each bone in input order, preceded by those of its ancestors not yet placed (root first).
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    chain.clear();
+    for (int a = static_cast<int>(b); a >= 0 && !placed[a]; a = parents[a]) chain.push_back(a);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      placed[*it] = true;
+      order.push_back(*it);
+    }
+  }
+  return order;
+}
+
+SkeletonGraph skeleton_to_graph(const std::vector<Bone>& bones, const SkeletonOptions& options) {
+  validate_bones(bones);
+  const std::vector<int> parents = parent_indices(bones);
+  const double tol = kMergeFraction * armature_size(bones);
+  const std::vector<bool> fitted = fitted_flags(bones, tol);
+  if (std::none_of(fitted.begin(), fitted.end(), [](bool f) { return f; })) throw_nothing_to_fit(bones, tol);
+
+  SkeletonGraph graph;
+  const int n = static_cast<int>(bones.size());
+  graph.bone_head_joint.assign(n, -1);
+  graph.bone_tail_joint.assign(n, -1);
+  graph.carrier.assign(n, -1);
+  JointMerger merger(tol);
+  SegmentList segments;
+  for (int b = 0; b < n; ++b) {
+    if (!fitted[b]) {
+      graph.carrier[b] = nearest_fitted_ancestor(b, parents, fitted);
+      continue;
+    }
+    graph.fitted_bones.push_back(b);
+    graph.bone_head_joint[b] = merger.joint_of(bones[b].head);
+    graph.bone_tail_joint[b] = merger.joint_of(bones[b].tail, graph.bone_head_joint[b]);
+    segments.add(graph.bone_head_joint[b], graph.bone_tail_joint[b], b, false);
+  }
+  if (options.link_unconnected) add_links(bones, parents, fitted, graph, segments);
+  graph.joints = merger.points();
+  segments.write_to(graph);
+  return graph;
+}
+
+std::vector<std::pair<Vec3, Vec3>> graph_to_bones(const std::vector<Bone>& bones, const SkeletonGraph& graph,
+                                                  const Points& fitted_joints) {
+  check_graph_matches(bones, graph, fitted_joints);
+  const auto joint = [](const Points& P, int j) -> Vec3 { return P.row(j).transpose(); };
+  std::vector<std::pair<Vec3, Vec3>> ends(bones.size());
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    const int head = graph.bone_head_joint[b], tail = graph.bone_tail_joint[b];
+    if (head >= 0) {
+      ends[b] = {joint(fitted_joints, head), joint(fitted_joints, tail)};
+      continue;
+    }
+    const int a = graph.carrier[b];
+    if (a < 0) {
+      ends[b] = {bones[b].head, bones[b].tail};
+      continue;
+    }
+    // The carrier's old ends are its graph joints (not its raw ends), so unchanged joints leave followers put.
+    const int a_head = graph.bone_head_joint[a], a_tail = graph.bone_tail_joint[a];
+    const Similarity s = similarity_of_change(joint(graph.joints, a_head), joint(graph.joints, a_tail),
+                                              joint(fitted_joints, a_head), joint(fitted_joints, a_tail));
+    ends[b] = {s.apply(bones[b].head), s.apply(bones[b].tail)};
+  }
+  return ends;
+}
+
+}  // namespace graphcvt

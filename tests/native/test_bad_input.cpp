@@ -1,0 +1,160 @@
+// Bad input: a clear error naming the problem, or a correct result; never a crash, a hang or NaN.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "graphcvt/clipped_cells.h"
+#include "graphcvt/domain.h"
+#include "graphcvt/fit.h"
+#include "test_meshes.h"
+
+namespace graphcvt::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+struct Chain {
+  Points X;
+  Segments E;
+};
+
+Chain chain() {
+  Chain c;
+  c.X.resize(3, 3);
+  c.X << -0.6, 0, 0, 0, 0.05, 0, 0.6, 0, 0;
+  c.E.resize(2, 2);
+  c.E << 0, 1, 1, 2;
+  return c;
+}
+
+const Mesh& slab() {
+  static const Mesh mesh = box(Vec3(-1, -0.3, -0.3), Vec3(1, 0.3, 0.3));
+  return mesh;
+}
+
+std::string fit_error(const Mesh& mesh, const Points& X, const Segments& E, const FitOptions& options = {}) {
+  return error_of([&] { fit_graph(mesh.V, mesh.T, X, E, options); });
+}
+
+TEST(bad_input, empty_mesh) {
+  const Chain c = chain();
+  EXPECT_THAT(fit_error(Mesh{}, c.X, c.E), HasSubstr("no vertices"));
+  Mesh no_faces{slab().V, Triangles(0, 3)};
+  EXPECT_THAT(fit_error(no_faces, c.X, c.E), HasSubstr("no triangles"));
+}
+
+TEST(bad_input, mesh_without_volume) {
+  const Chain c = chain();
+  Mesh plane;
+  plane.V.resize(4, 3);
+  plane.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  plane.T.resize(2, 3);
+  plane.T << 0, 1, 2, 0, 2, 3;
+  EXPECT_THAT(fit_error(plane, c.X, c.E), HasSubstr("no volume"));
+  EXPECT_THAT(fit_error(box(Vec3(0, 0, 0), Vec3(1, 1, 0)), c.X, c.E), HasSubstr("no volume"));
+}
+
+TEST(bad_input, non_finite_coordinates) {
+  const Chain c = chain();
+  for (double bad : {std::nan(""), double(INFINITY)}) {
+    Mesh mesh = slab();
+    mesh.V(3, 1) = bad;
+    EXPECT_THAT(fit_error(mesh, c.X, c.E), HasSubstr("vertex 3 has a non-finite coordinate"));
+    Points X = c.X;
+    X(2, 0) = bad;
+    EXPECT_THAT(fit_error(slab(), X, c.E), HasSubstr("joint 2 has a non-finite coordinate"));
+  }
+}
+
+TEST(bad_input, indices_out_of_range) {
+  const Chain c = chain();
+  Mesh mesh = slab();
+  mesh.T(5, 2) = 99;
+  EXPECT_THAT(fit_error(mesh, c.X, c.E), HasSubstr("triangle 5 has vertex index 99 out of range"));
+  mesh.T(5, 2) = -1;
+  EXPECT_THAT(fit_error(mesh, c.X, c.E), HasSubstr("out of range"));
+  Segments E = c.E;
+  E(1, 1) = 7;
+  EXPECT_THAT(fit_error(slab(), c.X, E), HasSubstr("segment 1 has a joint index out of range"));
+}
+
+TEST(bad_input, bad_segments) {
+  const Chain c = chain();
+  EXPECT_THAT(fit_error(slab(), c.X, Segments(0, 2)), HasSubstr("no segments"));
+  Segments loop(1, 2);
+  loop << 1, 1;
+  EXPECT_THAT(fit_error(slab(), c.X, loop), HasSubstr("self-loop"));
+  Points X = c.X;
+  X.row(1) = X.row(0);
+  EXPECT_THAT(fit_error(slab(), X, c.E), HasSubstr("zero length"));
+  Segments twice(3, 2);
+  twice << 0, 1, 1, 2, 1, 0;
+  EXPECT_THAT(fit_error(slab(), c.X, twice), HasSubstr("duplicates"));
+}
+
+TEST(bad_input, bad_options) {
+  const Chain c = chain();
+  FitOptions options;
+  options.gamma = -1;
+  EXPECT_THAT(fit_error(slab(), c.X, c.E, options), HasSubstr("gamma"));
+  options = {};
+  options.fixed_joints = {3};
+  EXPECT_THAT(fit_error(slab(), c.X, c.E, options), HasSubstr("fixed joint 3 out of range"));
+  EXPECT_THROW(clip_method_from_name("slow"), std::invalid_argument);
+}
+
+TEST(bad_input, crossing_segments_with_coincident_samples_fit) {
+  // Two segments crossing at their midpoints, which are both samples: the shared cell is split between them.
+  Points X(4, 3);
+  X << -0.5, 0, 0, 0.5, 0, 0, 0, -0.25, 0, 0, 0.25, 0;
+  Segments E(2, 2);
+  E << 0, 1, 2, 3;
+  FitOptions options;
+  options.h = 0.05;
+  const FitResult fit = fit_graph(slab().V, slab().T, X, E, options);
+  EXPECT_TRUE(fit.joints.allFinite());
+  double mass = 0;
+  for (double m : fit.sample_mass) mass += m;
+  EXPECT_NEAR(mass, 2 * 0.6 * 0.6, 1e-9);
+}
+
+TEST(bad_input, collinear_and_coplanar_sample_sets_fit) {
+  const Chain straight = [] {
+    Chain c;
+    c.X.resize(3, 3);
+    c.X << -0.6, 0, 0, 0, 0, 0, 0.6, 0, 0;
+    c.E.resize(2, 2);
+    c.E << 0, 1, 1, 2;
+    return c;
+  }();
+  const FitResult line = fit_graph(slab().V, slab().T, straight.X, straight.E);
+  EXPECT_TRUE(line.joints.allFinite());
+  EXPECT_GT(line.iterations, 0);
+  const Chain planar = chain();  // three joints in the plane z = 0
+  const FitResult plane = fit_graph(slab().V, slab().T, planar.X, planar.E);
+  EXPECT_TRUE(plane.joints.allFinite());
+}
+
+TEST(bad_input, joints_far_outside_the_mesh_fit_without_nan) {
+  Chain c = chain();
+  c.X.rowwise() += Eigen::RowVector3d(50, 20, -30);
+  const FitResult fit = fit_graph(slab().V, slab().T, c.X, c.E);
+  EXPECT_TRUE(fit.joints.allFinite());
+  EXPECT_TRUE(fit.samples.allFinite());
+  EXPECT_TRUE(fit.sample_centroid.allFinite());
+  for (double e : fit.energy_history) EXPECT_TRUE(std::isfinite(e));
+}
+
+}  // namespace
+}  // namespace graphcvt::testing

@@ -1,0 +1,158 @@
+// Fits: simple solids where the answer is known, the paper's Fig. 5, fixed joints, and real characters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "graphcvt/fit.h"
+#include "graphcvt/fit_bones.h"
+#include "graphcvt/skeleton_json.h"
+#include "test_meshes.h"
+
+namespace graphcvt::testing {
+namespace {
+
+TEST(fit, chain_in_an_elongated_box_ends_on_its_axis) {
+  const Mesh mesh = box(Vec3(-2, -0.3, -0.3), Vec3(2, 0.3, 0.3));
+  Points X(3, 3);
+  X << -1.2, 0.15, -0.1, 0.1, -0.12, 0.1, 1.1, 0.1, 0.15;
+  Segments E(2, 2);
+  E << 0, 1, 1, 2;
+  const FitResult fit = fit_graph(mesh.V, mesh.T, X, E);
+  for (Eigen::Index j = 0; j < 3; ++j) {
+    EXPECT_LT(std::hypot(fit.joints(j, 1), fit.joints(j, 2)), 0.02) << "joint " << j << ": " << fit.joints.row(j);
+  }
+  // The chain spreads along the box: its ends move out towards the box's ends.
+  EXPECT_LT(fit.joints(0, 0), -1.4);
+  EXPECT_GT(fit.joints(2, 0), 1.4);
+  EXPECT_GT(fit.iterations, 0);
+  EXPECT_LT(fit.energy_history.back(), fit.energy_history.front());
+}
+
+TEST(fit, y_graph_lands_in_the_three_arms_of_a_y_solid) {
+  const double length = 1.0;
+  const Mesh mesh = y_solid(length, 0.25);
+  Points X(4, 3);
+  X.row(0) << 0.05, -0.05, 0.125;
+  for (int arm = 0; arm < 3; ++arm) {
+    const double a = M_PI / 2 + arm * 2 * M_PI / 3 + 0.5;  // each end starts 0.5 rad off its arm, half way out
+    X.row(arm + 1) << 0.5 * std::cos(a), 0.5 * std::sin(a), 0.125;
+  }
+  Segments E(3, 2);
+  E << 0, 1, 0, 2, 0, 3;
+  const FitResult fit = fit_graph(mesh.V, mesh.T, X, E);
+  for (int arm = 0; arm < 3; ++arm) {
+    const double a = M_PI / 2 + arm * 2 * M_PI / 3;
+    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+    const Eigen::Vector2d end(fit.joints(arm + 1, 0), fit.joints(arm + 1, 1));
+    EXPECT_GT(end.dot(d), 0.6 * length) << "arm " << arm;
+    EXPECT_LT(std::abs(end.dot(Eigen::Vector2d(d[1], -d[0]))), 0.08) << "arm " << arm;
+  }
+  EXPECT_LT(Eigen::Vector2d(fit.joints(0, 0), fit.joints(0, 1)).norm(), 0.1);
+}
+
+// Largest distance of the inner joints from the line through the end joints.
+double chain_deviation(const Points& X) {
+  const Vec3 a = X.row(0), b = X.row(X.rows() - 1);
+  const Vec3 d = (b - a).normalized();
+  double deviation = 0;
+  for (Eigen::Index j = 1; j + 1 < X.rows(); ++j) {
+    const Vec3 r = X.row(j).transpose() - a;
+    deviation = std::max(deviation, (r - r.dot(d) * d).norm());
+  }
+  return deviation;
+}
+
+// Fig. 5: a 5-joint chain in a slab zig-zags to lower G~ without regularisation and stays straight with
+// gamma = 0.15.
+TEST(fit, figure_5_chain_zigzags_without_regularisation_and_is_straight_with_it) {
+  const Mesh mesh = box(Vec3(0, 0, 0), Vec3(4, 2, 0.2));
+  Points X(5, 3);
+  X << 0.5, 1.0, 0.1, 1.25, 1.1, 0.1, 2.0, 0.9, 0.1, 2.75, 1.1, 0.1, 3.5, 1.0, 0.1;
+  Segments E(4, 2);
+  E << 0, 1, 1, 2, 2, 3, 3, 4;
+  FitOptions free_chain;
+  free_chain.gamma = 0;
+  FitOptions stiff_chain;
+  stiff_chain.gamma = 0.15;
+  const FitResult zigzag = fit_graph(mesh.V, mesh.T, X, E, free_chain);
+  const FitResult straight = fit_graph(mesh.V, mesh.T, X, E, stiff_chain);
+  EXPECT_GT(chain_deviation(zigzag.joints), 0.3);
+  EXPECT_LT(chain_deviation(straight.joints), 0.1);
+  EXPECT_GT(chain_deviation(zigzag.joints), 3 * chain_deviation(straight.joints));
+}
+
+TEST(fit, fixed_joints_do_not_move) {
+  const Mesh mesh = l_solid();
+  Points X(3, 3);
+  X << 0.3, 1.6, 0.5, 0.5, 0.5, 0.5, 1.6, 0.3, 0.5;
+  Segments E(2, 2);
+  E << 0, 1, 1, 2;
+  FitOptions options;
+  options.fixed_joints = {1};
+  const FitResult fit = fit_graph(mesh.V, mesh.T, X, E, options);
+  EXPECT_EQ(Vec3(fit.joints.row(1)), Vec3(X.row(1)));
+  EXPECT_GT((fit.joints.row(0) - X.row(0)).norm(), 1e-3);
+}
+
+TEST(fit, outputs_are_consistent) {
+  const Mesh mesh = l_solid();
+  Points X(3, 3);
+  X << 0.3, 1.6, 0.5, 0.5, 0.5, 0.5, 1.6, 0.3, 0.5;
+  Segments E(2, 2);
+  E << 0, 1, 1, 2;
+  const FitResult fit = fit_graph(mesh.V, mesh.T, X, E);
+  EXPECT_EQ(fit.samples.rows(), static_cast<Eigen::Index>(fit.sample_edge.size()));
+  EXPECT_EQ(fit.vertex_labels.size(), static_cast<std::size_t>(mesh.V.rows()));
+  double mass = 0;
+  for (double m : fit.sample_mass) mass += m;
+  EXPECT_NEAR(mass, 3.0, 1e-9);
+  EXPECT_EQ(fit.energy_history.size(), static_cast<std::size_t>(fit.iterations));
+  for (int label : fit.vertex_labels) EXPECT_TRUE(label == 0 || label == 1);
+  // The arm along y is nearer the vertices at y = 2, the arm along x those at x = 2.
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+    if (mesh.V(v, 1) == 2) EXPECT_EQ(fit.vertex_labels[v], 0);
+    if (mesh.V(v, 0) == 2) EXPECT_EQ(fit.vertex_labels[v], 1);
+  }
+}
+
+// A real character with its own rig, scaled by 0.85 about its bbox centre and jittered by 2% of the diagonal:
+// the fit finishes with finite bones inside the mesh's bbox, lowers F, and labels every vertex with a fitted bone.
+// (It does not yet bring the joints back closer to the artist's: see docs/accuracy.md for the measured drift.)
+TEST(fit, real_characters_scaled_and_jittered_rigs_fit_cleanly) {
+  if (data_dir().empty()) GTEST_SKIP() << "shared character data not found";
+  for (const std::string name : {"Animated_Men_Characters_-_Feb_2019__Male_Casual", "Farm_Animals_Animated__-_Jun_2018__Horse",
+                                 "Animals_Pack_-_Oct_2016__Chick"}) {
+    const Mesh mesh = character_mesh(name);
+    std::vector<Bone> bones = read_skeleton_json(data_dir() + "/" + name + ".json");
+    const Vec3 lo = mesh.V.colwise().minCoeff(), hi = mesh.V.colwise().maxCoeff();
+    const Vec3 centre = 0.5 * (lo + hi);
+    const double diagonal = (hi - lo).norm();
+    std::mt19937 rng(42);
+    std::normal_distribution<double> normal;
+    auto move = [&](const Vec3& p) {
+      const Vec3 jitter(normal(rng), normal(rng), normal(rng));
+      return Vec3(centre + 0.85 * (p - centre) + 0.02 * diagonal * jitter.normalized());
+    };
+    for (Bone& bone : bones) {
+      bone.head = move(bone.head);
+      bone.tail = move(bone.tail);
+    }
+    const BoneFitResult fit = fit_bones(mesh.V, mesh.T, bones);
+    EXPECT_GT(fit.fit.iterations, 0) << name;
+    EXPECT_LT(fit.fit.energy_history.back(), fit.fit.energy_history.front()) << name;
+    for (const auto& [head, tail] : fit.head_tail) {
+      EXPECT_TRUE(head.allFinite() && tail.allFinite()) << name;
+      EXPECT_TRUE((head.array() >= lo.array() - 0.5 * diagonal).all() && (head.array() <= hi.array() + 0.5 * diagonal).all())
+          << name;
+    }
+    ASSERT_EQ(fit.vertex_labels.size(), static_cast<std::size_t>(mesh.V.rows()));
+    for (int label : fit.vertex_labels) {
+      ASSERT_GE(label, 0);
+      ASSERT_LT(label, static_cast<int>(fit.group_names.size()));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace graphcvt::testing

@@ -1,0 +1,98 @@
+// Degenerate soups (Fig. 11, 14): holes, T-junctions, skinny triangles, duplicated vertices, overlapping pieces,
+// inward faces. Results stay finite, masses add up, and the fit matches the clean mesh's.
+#include <gtest/gtest.h>
+
+#include "graphcvt/clipped_cells.h"
+#include "graphcvt/domain.h"
+#include "graphcvt/fit.h"
+#include "test_meshes.h"
+
+namespace graphcvt::testing {
+namespace {
+
+Mesh clean_solid() { return y_solid(1.0, 0.3); }
+
+Mesh with_duplicated_vertices(const Mesh& mesh) {
+  Mesh copy;
+  copy.V.resize(2 * mesh.V.rows(), 3);
+  copy.V << mesh.V, mesh.V;
+  copy.T = mesh.T;
+  for (Eigen::Index t = 0; t < copy.T.rows(); t += 2) copy.T.row(t).array() += static_cast<int>(mesh.V.rows());
+  return copy;
+}
+
+struct Graph {
+  Points X;
+  Segments E;
+};
+
+Graph y_graph() {
+  Graph g;
+  g.X.resize(4, 3);
+  g.X << 0.05, 0.0, 0.15, 0.3, 0.5, 0.15, -0.6, 0.0, 0.15, 0.3, -0.5, 0.15;
+  g.E.resize(3, 2);
+  g.E << 0, 1, 0, 2, 0, 3;
+  return g;
+}
+
+void expect_robust(const Mesh& mesh, const std::string& name, double mass_tolerance, double fit_tolerance) {
+  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const Points P = random_points(40, domain.bbox_min, domain.bbox_max, 17);
+  double mass = 0;
+  for (const CellMoments& cell : clipped_cells(domain, P, ClipMethod::fast)) {
+    EXPECT_TRUE(std::isfinite(cell.mass) && cell.first_moment.allFinite() && std::isfinite(cell.energy)) << name;
+    mass += cell.mass;
+  }
+  EXPECT_NEAR(mass, domain.volume, mass_tolerance * domain.volume) << name;
+
+  const Graph g = y_graph();
+  const Mesh clean = clean_solid();
+  const FitResult reference = fit_graph(clean.V, clean.T, g.X, g.E);
+  const FitResult fit = fit_graph(mesh.V, mesh.T, g.X, g.E);
+  EXPECT_TRUE(fit.joints.allFinite()) << name;
+  EXPECT_LE((fit.joints - reference.joints).rowwise().norm().maxCoeff(), fit_tolerance) << name;
+}
+
+// The cells are the same to rounding; the fits stop where the tolerances of section 5 stop them, which rounding
+// moves by a few 1e-4 of the solid's size.
+TEST(robustness, t_junctions_give_the_same_cells_and_fit) { expect_robust(with_t_junctions(clean_solid()), "t", 1e-9, 1e-3); }
+
+TEST(robustness, skinny_triangles_give_the_same_cells_and_fit) {
+  expect_robust(with_skinny_triangles(clean_solid()), "skinny", 1e-9, 1e-3);
+}
+
+TEST(robustness, duplicated_vertices_change_nothing) {
+  expect_robust(with_duplicated_vertices(clean_solid()), "duplicated", 1e-9, 1e-6);
+}
+
+TEST(robustness, inward_soup_is_flipped_and_fits_the_same) {
+  const Mesh turned = inward(clean_solid());
+  const Domain domain = prepare_domain(turned.V, turned.T);
+  EXPECT_TRUE(domain.flipped);
+  EXPECT_FALSE(domain.warnings.empty());
+  expect_robust(turned, "inward", 1e-9, 1e-6);
+}
+
+TEST(robustness, holes_keep_results_finite_and_close) {
+  // Removing one triangle in 40 leaves holes: the masses then add up to the signed volume of what is left only
+  // roughly (within 10%), and the fit stays near the clean one (Fig. 11).
+  expect_robust(with_holes(unshared(with_t_junctions(clean_solid())), 40), "holes", 0.1, 0.08);
+}
+
+TEST(robustness, overlapping_components_are_counted_with_their_winding) {
+  // Two overlapping boxes: the overlap is inside twice, in the soup's volume and in the cells alike.
+  const Mesh mesh = merged(box(Vec3(-0.7, -0.2, 0), Vec3(0.2, 0.2, 0.3)), box(Vec3(-0.2, -0.6, 0), Vec3(0.7, 0.6, 0.3)));
+  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  EXPECT_NEAR(domain.volume, 0.9 * 0.4 * 0.3 + 0.9 * 1.2 * 0.3, 1e-12);
+  double mass = 0;
+  for (const CellMoments& cell : clipped_cells(domain, random_points(30, domain.bbox_min, domain.bbox_max, 2), ClipMethod::fast))
+    mass += cell.mass;
+  EXPECT_NEAR(mass, domain.volume, 1e-9 * domain.volume);
+  const Graph g = y_graph();
+  const FitResult fit = fit_graph(mesh.V, mesh.T, g.X, g.E);
+  EXPECT_TRUE(fit.joints.allFinite());
+  EXPECT_GT(fit.iterations, 0);
+}
+
+}  // namespace
+}  // namespace graphcvt::testing

@@ -1,0 +1,77 @@
+"""Bad input to the module: each case runs in its own interpreter, so a crash fails the test instead of the run."""
+import os
+import pathlib
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+PRELUDE = textwrap.dedent("""
+    import numpy as np, graphcvt
+    from conftest import box
+    V, T = box([-1, -0.3, -0.3], [1, 0.3, 0.3])
+    X = np.array([[-0.6, 0.1, 0.0], [0.0, -0.1, 0.05], [0.6, 0.1, -0.05]])
+    E = np.array([[0, 1], [1, 2]])
+    def bone(name, parent=None, head=(0, 0, 0), tail=(0.5, 0, 0), **kw):
+        return dict(name=name, parent=parent, head=list(head), tail=list(tail), **kw)
+    def expect(error, text, f):
+        try:
+            f()
+        except error as e:
+            assert text in str(e), f"message {str(e)!r} lacks {text!r}"
+            print("OK")
+            return
+        raise AssertionError(f"no {error.__name__}")
+""")
+
+CASES = {
+    "empty_mesh": "expect(ValueError, 'no vertices', lambda: graphcvt.fit(np.zeros((0, 3)), np.zeros((0, 3), int), X, E))",
+    "no_triangles": "expect(ValueError, 'no triangles', lambda: graphcvt.fit(V, np.zeros((0, 3), int), X, E))",
+    "no_volume": "expect(ValueError, 'no volume', lambda: graphcvt.fit(*box([0, 0, 0], [1, 1, 0]), X, E))",
+    "nan_vertex": "V[2, 0] = np.nan; expect(ValueError, 'vertex 2 has a non-finite', lambda: graphcvt.fit(V, T, X, E))",
+    "inf_joint": "X[1, 2] = np.inf; expect(ValueError, 'joint 1 has a non-finite', lambda: graphcvt.fit(V, T, X, E))",
+    "index_out_of_range": "T[3, 1] = 8; expect(ValueError, 'triangle 3 has vertex index 8 out of range', lambda: graphcvt.fit(V, T, X, E))",
+    "huge_index": "T = T.astype(np.int64); T[0, 0] = 2**40; expect(ValueError, 'out of range', lambda: graphcvt.fit(V, T, X, E))",
+    "wrong_shape": "expect(ValueError, 'V must be an array of shape (n, 3)', lambda: graphcvt.fit(V[:, :2], T, X, E))",
+    "no_segments": "expect(ValueError, 'no segments', lambda: graphcvt.fit(V, T, X, np.zeros((0, 2), int)))",
+    "self_loop": "expect(ValueError, 'self-loop', lambda: graphcvt.fit(V, T, X, np.array([[0, 1], [2, 2]])))",
+    "zero_length": "X[2] = X[1]; expect(ValueError, 'zero length', lambda: graphcvt.fit(V, T, X, E))",
+    "duplicate_segment": "expect(ValueError, 'duplicates', lambda: graphcvt.fit(V, T, X, np.array([[0, 1], [1, 2], [2, 1]])))",
+    "bad_method": "expect(ValueError, \"unknown clipping method 'slow'\", lambda: graphcvt.fit(V, T, X, E, method='slow'))",
+    "bad_h": "expect(ValueError, 'h must be finite and positive', lambda: graphcvt.fit(V, T, X, E, h=-1.0))",
+    "bad_sample_lambda": "expect(ValueError, 'lambda outside', lambda: graphcvt.energy(V, T, X, E, np.array([0]), np.array([1.5])))",
+    "coincident_samples": textwrap.dedent("""
+        X = np.array([[-0.5, 0, 0], [0.5, 0, 0], [0, -0.25, 0], [0, 0.25, 0]])
+        r = graphcvt.fit(V, T, X, np.array([[0, 1], [2, 3]]), h=0.05)
+        assert np.isfinite(r.joints).all() and abs(r.sample_mass.sum() - 0.72) < 1e-9
+        print("OK")"""),
+    "collinear_samples": textwrap.dedent("""
+        r = graphcvt.fit(V, T, np.array([[-0.6, 0, 0], [0, 0, 0], [0.6, 0, 0]]), E)
+        assert np.isfinite(r.joints).all() and r.iterations > 0
+        print("OK")"""),
+    "coplanar_samples": textwrap.dedent("""
+        X[:, 2] = 0
+        r = graphcvt.fit(V, T, X, E)
+        assert np.isfinite(r.joints).all()
+        print("OK")"""),
+    "joints_far_outside": textwrap.dedent("""
+        r = graphcvt.fit(V, T, X + [50, 20, -30], E)
+        assert np.isfinite(r.joints).all() and np.isfinite(r.sample_centroid).all()
+        print("OK")"""),
+    "missing_parent": "expect(ValueError, 'ghost', lambda: graphcvt.fit_bones(V, T, [bone('a', parent='ghost')]))",
+    "cycle": "expect(ValueError, 'cycle', lambda: graphcvt.fit_bones(V, T, [bone('a', parent='b'), bone('b', parent='a')]))",
+    "no_bone_to_fit": "expect(ValueError, 'no bone to fit', lambda: graphcvt.fit_bones(V, T, [bone('a', deform=False)]))",
+    "bone_without_head": "expect(ValueError, \"bone 0 has no 'head'\", lambda: graphcvt.fit_bones(V, T, [dict(name='a', tail=[1, 0, 0])]))",
+    "bone_bad_head": "expect(ValueError, 'head must be 3 numbers', lambda: graphcvt.fit_bones(V, T, [bone('a', head=(0, 0))]))",
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_bad_input_in_a_subprocess(case):
+    script = PRELUDE + CASES[case]
+    here = pathlib.Path(__file__).parent
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(os.path.abspath(p) for p in sys.path if p))
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300, cwd=here, env=env)
+    assert run.returncode == 0, f"{case}: exit {run.returncode}\n{run.stdout}\n{run.stderr}"
+    assert run.stdout.strip().endswith("OK")

@@ -1,0 +1,61 @@
+"""graphcvt-fit: a real character end to end, and one-line errors with a non-zero exit."""
+import json
+import subprocess
+
+import numpy as np
+
+
+def run(cli, *args, cwd=None):
+    return subprocess.run([cli, *map(str, args)], capture_output=True, text=True, timeout=600, cwd=cwd)
+
+
+def test_fits_the_bundled_character(cli, character, tmp_path):
+    mesh, skeleton = character
+    out = tmp_path / "result.json"
+    r = run(cli, mesh, skeleton, "-o", out)
+    assert r.returncode == 0, r.stderr
+    result = json.loads(out.read_text())
+    joints = json.loads(skeleton.read_text())["joints"]
+    assert set(result["bones"]) == {j["name"] for j in joints}
+    assert len(result["vertex_labels"]) == json.loads(skeleton.read_text())["stats"]["vertices"]
+    assert 0 <= min(result["vertex_labels"]) and max(result["vertex_labels"]) < len(result["bone_names"])
+    assert result["iterations"] > 0 and result["seconds"] > 0
+    assert result["energy_history"][-1] < result["energy_history"][0]
+    assert np.isfinite([b["head"] + b["tail"] for b in result["bones"].values()]).all()
+
+
+def test_reference_method_gives_the_same_first_energy(cli, character, tmp_path):
+    mesh, skeleton = character
+    for method in ("fast", "reference"):
+        assert run(cli, mesh, skeleton, "--method", method, "--max-iterations", "1", "-o", tmp_path / f"{method}.json").returncode == 0
+    fast = json.loads((tmp_path / "fast.json").read_text())["energy_history"][0]
+    reference = json.loads((tmp_path / "reference.json").read_text())["energy_history"][0]
+    assert abs(fast - reference) <= 1e-9 * abs(reference)
+
+
+def one_line_error(r, text):
+    assert r.returncode != 0
+    lines = [line for line in r.stderr.splitlines() if line.startswith("graphcvt-fit: error:")]
+    assert len(lines) == 1 and text in lines[0], r.stderr
+
+
+def test_missing_mesh(cli, character, tmp_path):
+    one_line_error(run(cli, tmp_path / "nope.obj", character[1]), "does not exist")
+
+
+def test_malformed_skeleton(cli, character, tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{ not json")
+    one_line_error(run(cli, character[0], bad), "bad.json")
+
+
+def test_mesh_without_volume(cli, character, tmp_path):
+    plane = tmp_path / "plane.obj"
+    plane.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n")
+    one_line_error(run(cli, plane, character[1]), "no volume")
+
+
+def test_bad_option_values(cli, character):
+    one_line_error(run(cli, character[0], character[1], "--gamma", "abc"), "--gamma needs a number")
+    one_line_error(run(cli, character[0], character[1], "--method", "slow"), "unknown clipping method")
+    one_line_error(run(cli, character[0]), "expected MESH and SKELETON.json")

@@ -1,0 +1,120 @@
+"""The Python module against known answers: volumes, finite differences, fits, callbacks."""
+import numpy as np
+import pytest
+
+import graphcvt
+from conftest import box
+
+
+def test_cells_of_points_on_the_axis_are_slabs(slab):
+    V, T = slab
+    x = np.array([-0.7, -0.2, 0.1, 0.8])
+    P = np.stack([x, np.zeros(4), np.zeros(4)], axis=1)
+    for method in ("fast", "reference"):
+        cells = graphcvt.cells(V, T, P, method=method)
+        bounds = np.concatenate([[-1.0], (x[1:] + x[:-1]) / 2, [1.0]])
+        np.testing.assert_allclose(cells["mass"], np.diff(bounds) * 0.36, rtol=1e-12)
+        np.testing.assert_allclose(cells["centroid"][:, 0], (bounds[1:] + bounds[:-1]) / 2, atol=1e-12)
+
+
+def test_fast_equals_reference_on_random_points(slab):
+    V, T = slab
+    P = np.random.default_rng(3).uniform([-1, -0.3, -0.3], [1, 0.3, 0.3], size=(30, 3))
+    fast, reference = graphcvt.cells(V, T, P), graphcvt.cells(V, T, P, method="reference")
+    for key in ("mass", "centroid", "energy"):
+        np.testing.assert_allclose(fast[key], reference[key], rtol=1e-9, atol=1e-12)
+    assert fast["mass"].sum() == pytest.approx(2 * 0.6 * 0.6, rel=1e-9)
+
+
+def test_energy_gradient_matches_finite_differences(slab, chain):
+    V, T = slab
+    X, E = chain
+    edge, lam = graphcvt.sample(X, E, 0.1)
+    F, grad = graphcvt.energy(V, T, X, E, edge, lam, gamma=0.1)
+    numeric = np.zeros_like(X)
+    step = 1e-6
+    for i in range(X.shape[0]):
+        for k in range(3):
+            plus, minus = X.copy(), X.copy()
+            plus[i, k] += step
+            minus[i, k] -= step
+            numeric[i, k] = (graphcvt.energy(V, T, plus, E, edge, lam, gamma=0.1)[0]
+                             - graphcvt.energy(V, T, minus, E, edge, lam, gamma=0.1)[0]) / (2 * step)
+    assert np.linalg.norm(numeric - grad) <= 1e-5 * np.linalg.norm(grad)
+
+
+def test_energy_is_in_the_callers_units(slab, chain):
+    V, T = slab
+    X, E = chain
+    edge, lam = graphcvt.sample(X, E, 0.1)
+    F1, g1 = graphcvt.energy(V, T, X, E, edge, lam)
+    F2, g2 = graphcvt.energy(10 * V, T, 10 * X, E, edge, lam)
+    assert F2 == pytest.approx(1e5 * F1, rel=1e-9)  # F scales as length^5
+    np.testing.assert_allclose(g2, 1e4 * g1, rtol=1e-9, atol=1e-12)
+
+
+def test_fit_puts_a_chain_on_the_axis_and_reports_its_work(slab, chain):
+    V, T = slab
+    X, E = chain
+    r = graphcvt.fit(V, T, X, E)
+    assert np.abs(r.joints[:, 1:]).max() < 0.02
+    assert r.iterations == len(r.energy_history) == len(r.gradient_norm_history) > 0
+    assert r.energy_history[-1] < r.energy_history[0]
+    assert r.samples.shape == (len(r.sample_edge), 3)
+    assert r.sample_mass.sum() == pytest.approx(0.72, rel=1e-9)
+    assert r.vertex_labels.shape == (V.shape[0],)
+    assert r.seconds > 0
+
+
+def test_fixed_joints_stay(slab, chain):
+    V, T = slab
+    X, E = chain
+    r = graphcvt.fit(V, T, X, E, fixed=[0])
+    np.testing.assert_array_equal(r.joints[0], X[0])
+
+
+def test_progress_can_cancel_and_its_errors_propagate(slab, chain):
+    V, T = slab
+    X, E = chain
+    calls = []
+    r = graphcvt.fit(V, T, X, E, progress=lambda rnd, it, f: calls.append(it) or len(calls) < 2)
+    assert r.cancelled and len(calls) == 2
+    np.testing.assert_array_equal(r.joints, X)
+
+    def broken(rnd, it, f):
+        raise KeyError("from the callback")
+
+    with pytest.raises(KeyError, match="from the callback"):
+        graphcvt.fit(V, T, X, E, progress=broken)
+
+
+def two_bone_arm():
+    return [
+        dict(name="upper", parent=None, head=[-0.8, 0.1, 0.0], tail=[0.0, -0.1, 0.0], connected=False, deform=True),
+        dict(name="lower", parent="upper", head=[0.0, -0.1, 0.0], tail=[0.7, 0.1, 0.0], connected=True, deform=True),
+        dict(name="ik_target", parent="lower", head=[0.7, 0.1, 0.0], tail=[0.7, 0.1, 0.2], deform=False),
+    ]
+
+
+def test_fit_bones_moves_bones_into_the_slab_and_labels_every_vertex(slab):
+    V, T = slab
+    r = graphcvt.fit_bones(V, T, two_bone_arm())
+    assert r["bone_names"] == ["upper", "lower"]
+    assert set(r["bones"]) == {"upper", "lower", "ik_target"}
+    head, tail = r["bones"]["lower"]
+    np.testing.assert_array_equal(head, r["bones"]["upper"][1])  # still connected
+    assert abs(tail[1]) < 0.02
+    assert r["vertex_labels"].shape == (V.shape[0],)
+    assert set(r["vertex_labels"]) <= {0, 1}
+    # The helper bone follows "lower" rigidly: same offset from its tail in lower's frame.
+    ik_head, ik_tail = r["bones"]["ik_target"]
+    assert np.linalg.norm(ik_head - tail) < 1e-9
+    assert np.linalg.norm(ik_tail - ik_head) == pytest.approx(0.2 * np.linalg.norm(tail - head) / np.linalg.norm([0.7, 0.2, 0]), rel=1e-6)
+
+
+def test_results_identical_for_one_and_two_threads(slab, chain):
+    V, T = slab
+    X, E = chain
+    a, b = graphcvt.fit(V, T, X, E, threads=1), graphcvt.fit(V, T, X, E, threads=2)
+    np.testing.assert_array_equal(a.joints, b.joints)
+    np.testing.assert_array_equal(a.energy_history, b.energy_history)

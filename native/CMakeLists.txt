@@ -10,6 +10,7 @@ add_library(graphcvt SHARED
   src/clipped_cells.cpp
   src/regularisation.cpp
   src/energy.cpp
+  src/joint_parametrisation.cpp
   src/fit.cpp
   src/vertex_labels.cpp
   src/skeleton.cpp

@@ -54,16 +54,26 @@ Arguments parse_arguments(int argc, char** argv) {
     if (flag == "-h" || flag == "--help") {
       std::cout << usage;
       std::exit(0);
-    } else if (flag == "-o" || flag == "--output") args.output = value();
-    else if (flag == "--gamma") args.options.gamma = parse_number(flag, value());
-    else if (flag == "--h") args.options.h = parse_number(flag, value());
-    else if (flag == "--h-fraction") args.options.h_fraction = parse_number(flag, value());
-    else if (flag == "--method") args.options.method = graphcvt::clip_method_from_name(value());
-    else if (flag == "--threads") args.options.threads = static_cast<int>(parse_number(flag, value()));
-    else if (flag == "--max-iterations") args.options.max_iterations = static_cast<int>(parse_number(flag, value()));
-    else if (flag == "--no-links") args.skeleton_options.link_unconnected = false;
-    else if (!flag.empty() && flag[0] == '-') throw UsageError("unknown option " + flag);
-    else positional.push_back(flag);
+    } else if (flag == "-o" || flag == "--output")
+      args.output = value();
+    else if (flag == "--gamma")
+      args.options.gamma = parse_number(flag, value());
+    else if (flag == "--h")
+      args.options.h = parse_number(flag, value());
+    else if (flag == "--h-fraction")
+      args.options.h_fraction = parse_number(flag, value());
+    else if (flag == "--method")
+      args.options.method = graphcvt::clip_method_from_name(value());
+    else if (flag == "--threads")
+      args.options.threads = static_cast<int>(parse_number(flag, value()));
+    else if (flag == "--max-iterations")
+      args.options.max_iterations = static_cast<int>(parse_number(flag, value()));
+    else if (flag == "--no-links")
+      args.skeleton_options.link_unconnected = false;
+    else if (!flag.empty() && flag[0] == '-')
+      throw UsageError("unknown option " + flag);
+    else
+      positional.push_back(flag);
   }
   if (positional.size() != 2) throw UsageError("expected MESH and SKELETON.json");
   if (args.options.h < 0) throw UsageError("--h must be positive");
@@ -79,7 +89,8 @@ int main(int argc, char** argv) {
     const Arguments args = parse_arguments(argc, argv);
     const graphcvt::MeshFile mesh = graphcvt::read_mesh(args.mesh);
     const std::vector<graphcvt::Bone> bones = graphcvt::read_skeleton_json(args.skeleton);
-    const graphcvt::BoneFitResult result = graphcvt::fit_bones(mesh.V, mesh.T, bones, args.options, args.skeleton_options);
+    const graphcvt::BoneFitResult result =
+        graphcvt::fit_bones(mesh.V, mesh.T, bones, args.options, args.skeleton_options);
     const std::string document = graphcvt::bone_fit_result_json(result);
     if (args.output.empty()) {
       std::cout << document << '\n';

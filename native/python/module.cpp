@@ -39,7 +39,8 @@ template <typename Matrix>
 Matrix to_indices(const IndexArray& a, const char* name) {
   constexpr int columns = Matrix::ColsAtCompileTime;
   if (a.ndim() != 2 || a.shape(1) != columns)
-    throw std::invalid_argument(std::string(name) + " must be an integer array of shape (n, " + std::to_string(columns) + ")");
+    throw std::invalid_argument(std::string(name) + " must be an integer array of shape (n, " +
+                                std::to_string(columns) + ")");
   Matrix m(a.shape(0), columns);
   const std::int64_t* data = a.data();
   for (py::ssize_t i = 0; i < a.size(); ++i) {
@@ -65,7 +66,8 @@ Samples to_samples(const IndexArray& edge, const DoubleArray& lambda, Eigen::Ind
     const std::int64_t e = edge.data()[k];
     const double l = lambda.data()[k];
     if (e < 0 || e >= segment_count)
-      throw std::invalid_argument("sample " + std::to_string(k) + " has segment index " + std::to_string(e) + " out of range");
+      throw std::invalid_argument("sample " + std::to_string(k) + " has segment index " + std::to_string(e) +
+                                  " out of range");
     if (!(l >= 0 && l <= 1)) throw std::invalid_argument("sample " + std::to_string(k) + " has lambda outside [0, 1]");
     samples.edge.push_back(static_cast<int>(e));
     samples.lambda.push_back(l);
@@ -97,11 +99,13 @@ struct ProgressBridge {
   }
 };
 
-FitOptions fit_options(double gamma, bool keep_rest_shape, std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
-                       const std::string& method, int threads) {
+FitOptions fit_options(double gamma, bool keep_rest_shape, bool align, bool move_joints, std::optional<double> h,
+                       double h_fraction, int max_iterations, int max_rounds, const std::string& method, int threads) {
   FitOptions options;
   options.gamma = gamma;
   options.keep_rest_shape = keep_rest_shape;
+  options.align = align;
+  options.move_joints = move_joints;
   if (h) {
     if (!(std::isfinite(*h) && *h > 0)) throw std::invalid_argument("h must be finite and positive (or None)");
     options.h = *h;
@@ -178,7 +182,8 @@ PYBIND11_MODULE(graphcvt, m) {
         Energy energy;
         {
           py::gil_scoped_release release;
-          energy = evaluate_energy(prepare_domain(vertices, triangles), joints, segments, samples, gamma, clip, threads);
+          energy =
+              evaluate_energy(prepare_domain(vertices, triangles), joints, segments, samples, gamma, clip, threads);
         }
         return py::make_tuple(energy.value, energy.gradient);
       },
@@ -225,7 +230,8 @@ PYBIND11_MODULE(graphcvt, m) {
       .def_readonly("evaluations", &FitResult::evaluations)
       .def_readonly("rounds", &FitResult::rounds)
       .def_property_readonly("energy_history", [](const FitResult& r) { return to_numpy(r.energy_history); })
-      .def_property_readonly("gradient_norm_history", [](const FitResult& r) { return to_numpy(r.gradient_norm_history); })
+      .def_property_readonly("gradient_norm_history",
+                             [](const FitResult& r) { return to_numpy(r.gradient_norm_history); })
       .def_readonly("volume", &FitResult::volume)
       .def_readonly("flipped", &FitResult::flipped)
       .def_readonly("cancelled", &FitResult::cancelled)
@@ -235,12 +241,14 @@ PYBIND11_MODULE(graphcvt, m) {
   m.def(
       "fit",
       [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E, double gamma,
-         bool keep_rest_shape, std::optional<double> h, double h_fraction, std::optional<std::vector<int>> fixed, int max_iterations,
-         int max_rounds, const std::string& method, int threads, std::optional<py::function> progress) {
+         bool keep_rest_shape, bool align, bool move_joints, std::optional<double> h, double h_fraction,
+         std::optional<std::vector<int>> fixed, int max_iterations, int max_rounds, const std::string& method,
+         int threads, std::optional<py::function> progress) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
-        FitOptions options = fit_options(gamma, keep_rest_shape, h, h_fraction, max_iterations, max_rounds, method, threads);
+        FitOptions options = fit_options(gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations,
+                                         max_rounds, method, threads);
         if (fixed) options.fixed_joints = *fixed;
         ProgressBridge bridge{progress, {}};
         options.progress = bridge.native();
@@ -252,22 +260,24 @@ PYBIND11_MODULE(graphcvt, m) {
         bridge.rethrow();
         return result;
       },
-      py::arg("V"), py::arg("T"), py::arg("X"), py::arg("E"), py::arg("gamma") = 0.02, py::arg("keep_rest_shape") = false, py::arg("h") = py::none(),
-      py::arg("h_fraction") = 0.02, py::arg("fixed") = py::none(), py::arg("max_iterations") = 200,
-      py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0, py::arg("progress") = py::none(),
+      py::arg("V"), py::arg("T"), py::arg("X"), py::arg("E"), py::arg("gamma") = 0.02,
+      py::arg("keep_rest_shape") = false, py::arg("align") = false, py::arg("move_joints") = true,
+      py::arg("h") = py::none(), py::arg("h_fraction") = 0.02, py::arg("fixed") = py::none(),
+      py::arg("max_iterations") = 200, py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0,
+      py::arg("progress") = py::none(),
       "Fits graph (X, E) into the soup (V, T) by minimising F (Eq. 6) with L-BFGS; h in mesh units "
       "(None: h_fraction of the bbox diagonal); fixed: joints that stay put; progress(round, iteration, F) -> bool.");
 
   m.def(
       "fit_bones",
       [](const DoubleArray& V, const IndexArray& T, const py::list& bone_list, double gamma, bool keep_rest_shape,
-         std::optional<double> h,
-         double h_fraction, int max_iterations, int max_rounds, const std::string& method, int threads,
-         bool link_unconnected, std::optional<py::function> progress) {
+         bool align, bool move_joints, std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
+         const std::string& method, int threads, bool link_unconnected, std::optional<py::function> progress) {
         const Points vertices = to_points(V, "V");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const std::vector<Bone> bones = to_bones(bone_list);
-        FitOptions options = fit_options(gamma, keep_rest_shape, h, h_fraction, max_iterations, max_rounds, method, threads);
+        FitOptions options = fit_options(gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations,
+                                         max_rounds, method, threads);
         SkeletonOptions skeleton_options;
         skeleton_options.link_unconnected = link_unconnected;
         ProgressBridge bridge{progress, {}};
@@ -280,7 +290,8 @@ PYBIND11_MODULE(graphcvt, m) {
         bridge.rethrow();
         py::dict out, placed;
         for (std::size_t b = 0; b < result.names.size(); ++b)
-          placed[py::str(result.names[b])] = py::make_tuple(Vec3(result.head_tail[b].first), Vec3(result.head_tail[b].second));
+          placed[py::str(result.names[b])] =
+              py::make_tuple(Vec3(result.head_tail[b].first), Vec3(result.head_tail[b].second));
         out["bones"] = placed;
         out["bone_names"] = result.group_names;
         out["vertex_labels"] = to_numpy(result.vertex_labels);
@@ -303,10 +314,10 @@ PYBIND11_MODULE(graphcvt, m) {
         out["cancelled"] = result.fit.cancelled;
         return out;
       },
-      py::arg("V"), py::arg("T"), py::arg("bones"), py::arg("gamma") = 0.02, py::arg("keep_rest_shape") = false, py::arg("h") = py::none(),
-      py::arg("h_fraction") = 0.02, py::arg("max_iterations") = 200, py::arg("max_rounds") = 8,
-      py::arg("method") = "fast", py::arg("threads") = 0, py::arg("link_unconnected") = true,
-      py::arg("progress") = py::none(),
+      py::arg("V"), py::arg("T"), py::arg("bones"), py::arg("gamma") = 0.02, py::arg("keep_rest_shape") = false,
+      py::arg("align") = false, py::arg("move_joints") = true, py::arg("h") = py::none(), py::arg("h_fraction") = 0.02,
+      py::arg("max_iterations") = 200, py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0,
+      py::arg("link_unconnected") = true, py::arg("progress") = py::none(),
       "Fits an armature given as a list of dicts {name, parent, head, tail, connected, deform, fit}: returns "
       "dict(bones={name: (head, tail)}, bone_names, vertex_labels (index into bone_names), iterations, energy, ...).");
 }

@@ -20,7 +20,8 @@ void clip_and_integrate(std::vector<Vec3>& polygon, std::size_t first, const Vec
     scratch.cap_segments[k].push_back(entry);
     scratch.cap_segments[k].push_back(exit);
   }
-  for (std::size_t i = 1; i + 1 < polygon.size(); ++i) moments.add_tetrahedron(p, polygon[0], polygon[i], polygon[i + 1]);
+  for (std::size_t i = 1; i + 1 < polygon.size(); ++i)
+    moments.add_tetrahedron(p, polygon[0], polygon[i], polygon[i + 1]);
 }
 
 }  // namespace
@@ -33,9 +34,25 @@ CellMoments clip_cell_fast(const Domain& domain, const Vec3& p, const std::vecto
   CellMoments moments;
   const double* corner = domain.corners.data();
   for (std::size_t t = 0; t < domain.triangle_count(); ++t, corner += 9) {
-    scratch.polygon.assign({Eigen::Map<const Vec3>(corner), Eigen::Map<const Vec3>(corner + 3),
-                            Eigen::Map<const Vec3>(corner + 6)});
-    clip_and_integrate(scratch.polygon, 0, p, planes, scratch, moments);
+    const Eigen::Map<const Vec3> a(corner), b(corner + 3), c(corner + 6);
+    // Most triangles are wholly outside the nearest planes, and many wholly inside the rest: those need no polygon.
+    std::size_t k = 0;
+    bool dropped = false;
+    for (; k < planes.size(); ++k) {
+      const double sa = planes[k].side(a), sb = planes[k].side(b), sc = planes[k].side(c);
+      if (sa > 0 && sb > 0 && sc > 0) {
+        dropped = true;
+        break;
+      }
+      if (sa > 0 || sb > 0 || sc > 0) break;  // crossing plane k
+    }
+    if (dropped) continue;
+    if (k == planes.size()) {
+      moments.add_tetrahedron(p, a, b, c);
+      continue;
+    }
+    scratch.polygon.assign({a, b, c});
+    clip_and_integrate(scratch.polygon, k, p, planes, scratch, moments);
   }
   // The cap of plane k is the fan (midpoint_k, entry, exit) over its cuts; it lies inside planes 0..k, and its own
   // cuts by later planes feed their caps, as the whole-soup clipper's caps are clipped by the planes after them.

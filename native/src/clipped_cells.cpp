@@ -23,7 +23,8 @@ std::vector<BisectorPlane> site_planes(const Points& P, const VoronoiNeighbours&
   const Vec3 p = P.row(voronoi.site_point[site]);
   std::vector<BisectorPlane> planes;
   planes.reserve(voronoi.site_neighbours[site].size());
-  for (int neighbour : voronoi.site_neighbours[site]) planes.emplace_back(p, Vec3(P.row(voronoi.site_point[neighbour])));
+  for (int neighbour : voronoi.site_neighbours[site])
+    planes.emplace_back(p, Vec3(P.row(voronoi.site_point[neighbour])));
   return planes;
 }
 

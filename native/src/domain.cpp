@@ -49,8 +49,7 @@ Domain prepare_domain(const Points& V, const Triangles& T) {
                                 "): it must be a closed surface, or a soup of closed pieces");
   domain.flipped = volume < 0;
   domain.volume = std::abs(volume);
-  if (domain.flipped)
-    domain.warnings.push_back("mesh faces inward (negative volume); its triangles were flipped");
+  if (domain.flipped) domain.warnings.push_back("mesh faces inward (negative volume); its triangles were flipped");
 
   // Flipping swaps two corners, which reverses every triangle's orientation.
   const int second = domain.flipped ? 2 : 1, third = domain.flipped ? 1 : 2;

@@ -4,8 +4,8 @@
 
 namespace graphcvt {
 
-Energy evaluate_energy(const Domain& domain, const Points& X, const Segments& E, const Samples& samples,
-                       double gamma, ClipMethod method, int threads, const Points* rest_shape) {
+Energy evaluate_energy(const Domain& domain, const Points& X, const Segments& E, const Samples& samples, double gamma,
+                       ClipMethod method, int threads, const Points* rest_shape) {
   Energy result;
   const Points P = sample_positions(X, E, samples);
   result.cells = clipped_cells(domain, P, method, threads);

@@ -3,12 +3,14 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "graphcvt/domain.h"
 #include "graphcvt/energy.h"
 #include "graphcvt/graph.h"
+#include "graphcvt/joint_parametrisation.h"
 #include "graphcvt/observed_line_search.h"
 #include "graphcvt/vertex_labels.h"
 
@@ -32,8 +34,8 @@ void check_options(const FitOptions& options, Eigen::Index joint_count) {
   require(options.max_rounds >= 1, "max_rounds must be at least 1");
   require(options.threads >= 0, "threads must be 0 (all cores) or positive");
   for (int j : options.fixed_joints)
-    require(j >= 0 && j < joint_count, "fixed joint " + std::to_string(j) + " out of range [0, " +
-                                           std::to_string(joint_count) + ")");
+    require(j >= 0 && j < joint_count,
+            "fixed joint " + std::to_string(j) + " out of range [0, " + std::to_string(joint_count) + ")");
 }
 
 // The similarity that brings the mesh's bbox to centre 0 and diagonal 1, where the paper's tolerances hold.
@@ -46,40 +48,32 @@ struct Normalisation {
   double gradient_to_caller(double g) const { return g / std::pow(scale, 4); }  // dF/dx as length^4
 };
 
-// F(x) over the free joints for L-BFGS, with fixed lambdas (F is then smooth, section 3.3). Keeps the best point
-// evaluated, so that a failed line search still leaves the lowest energy seen.
-//
-// The variables are the joints in units of the sampling interval h: L-BFGS's first step has length 1 in its
-// variables, which in the normalised units would be the whole bbox diagonal and throws limbs into other parts of
-// the mesh. Later quasi-Newton steps do not depend on this scale.
+// F(theta) for L-BFGS, with fixed lambdas (F is then smooth, section 3.3). Keeps the best point evaluated, so that
+// a failed line search still leaves the lowest energy seen.
 class Objective {
  public:
-  Objective(const Domain& domain, const Points& X, const Points& rest, const Segments& E, const Samples& samples,
-            const std::vector<int>& free_joints, const FitOptions& options, const Normalisation& units,
-            double variable_unit, int round, FitResult& result)
-      : domain_(domain), X_(X), rest_(rest), E_(E), samples_(samples), free_(free_joints), options_(options), units_(units),
-        unit_(variable_unit), round_(round), result_(result) {}
+  Objective(const Domain& domain, const JointParametrisation& joints, const Points& rest, const Segments& E,
+            const Samples& samples, const FitOptions& options, const Normalisation& units, int round, FitResult& result)
+      : domain_(domain),
+        joints_(joints),
+        rest_(rest),
+        E_(E),
+        samples_(samples),
+        options_(options),
+        units_(units),
+        round_(round),
+        result_(result) {}
 
-  Eigen::VectorXd pack(const Points& X) const {
-    Eigen::VectorXd x(3 * free_.size());
-    for (std::size_t f = 0; f < free_.size(); ++f) x.segment<3>(3 * f) = X.row(free_[f]).transpose() / unit_;
-    return x;
-  }
-  Points unpack(const Eigen::VectorXd& x) const {
-    Points X = X_;
-    for (std::size_t f = 0; f < free_.size(); ++f) X.row(free_[f]) = unit_ * x.segment<3>(3 * f).transpose();
-    return X;
-  }
-
-  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) {
+  double operator()(const Eigen::VectorXd& theta, Eigen::VectorXd& grad) {
     // A vanishing curvature y.s in the L-BFGS update can make the direction non-finite near the minimum.
-    if (!x.allFinite()) throw NonFiniteStep{};
-    const Points X = unpack(x);
+    if (!theta.allFinite()) throw NonFiniteStep{};
+    const Points X = joints_.joints(theta);
     const Energy energy = evaluate_energy(domain_, X, E_, samples_, options_.gamma, options_.method, options_.threads,
                                           options_.keep_rest_shape ? &rest_ : nullptr);
     ++result_.evaluations;
-    for (std::size_t f = 0; f < free_.size(); ++f) grad.segment<3>(3 * f) = unit_ * energy.gradient.row(free_[f]).transpose();
+    grad = joints_.pull_back(theta, energy.gradient);
     if (!std::isfinite(energy.value) || !grad.allFinite()) throw NonFiniteEnergy{};
+    last_gradient_norm_ = energy.gradient.norm();
     if (energy.value < best_value_) {
       best_value_ = energy.value;
       best_ = X;
@@ -87,10 +81,11 @@ class Objective {
     return energy.value;
   }
 
-  void on_iteration(double fx, const Eigen::VectorXd&, const Eigen::VectorXd& grad) {
+  // The line search ends on its accepted point, so the last evaluation's joint gradient is the iterate's.
+  void on_iteration(double fx, const Eigen::VectorXd&, const Eigen::VectorXd&) {
     ++result_.iterations;
     result_.energy_history.push_back(units_.energy_to_caller(fx));
-    result_.gradient_norm_history.push_back(units_.gradient_to_caller(grad.norm() / unit_));
+    result_.gradient_norm_history.push_back(units_.gradient_to_caller(last_gradient_norm_));
     if (options_.progress && !options_.progress(round_, result_.iterations, result_.energy_history.back()))
       throw Cancelled{};
   }
@@ -99,34 +94,33 @@ class Objective {
 
  private:
   const Domain& domain_;
-  const Points& X_;
+  const JointParametrisation& joints_;
   const Points& rest_;
   const Segments& E_;
   const Samples& samples_;
-  const std::vector<int>& free_;
   const FitOptions& options_;
   const Normalisation& units_;
-  const double unit_;
   const int round_;
   FitResult& result_;
+  double last_gradient_norm_ = 0;
   double best_value_ = std::numeric_limits<double>::infinity();
   Points best_;
 };
 
 // One L-BFGS run with fixed samples (section 4); returns the best joints found.
-Points minimise(const Domain& domain, const Points& X, const Points& rest, const Segments& E, const Samples& samples,
-                const std::vector<int>& free_joints, const FitOptions& options, const Normalisation& units,
-                double h, int round, FitResult& result) {
-  Objective objective(domain, X, rest, E, samples, free_joints, options, units, h, round, result);
+Points minimise(const Domain& domain, const JointParametrisation& joints, const Points& rest, const Segments& E,
+                const Samples& samples, const FitOptions& options, const Normalisation& units, double h, int round,
+                FitResult& result) {
+  Objective objective(domain, joints, rest, E, samples, options, units, round, result);
   LBFGSpp::LBFGSParam<double> param;
   param.epsilon = options.gradient_tolerance * h;  // |grad F| <= 1e-7 (section 5), in the variables' units
   param.epsilon_rel = 0;
-  param.past = 1;                              // decrease of F between iterations < 1e-10 (section 5)
+  param.past = 1;  // decrease of F between iterations < 1e-10 (section 5)
   param.delta = options.decrease_tolerance;
   param.max_iterations = options.max_iterations;
   param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_STRONG_WOLFE;
   LBFGSpp::LBFGSSolver<double, ObservedLineSearch> solver(param);
-  Eigen::VectorXd x = objective.pack(X);
+  Eigen::VectorXd x = joints.initial();
   double fx = 0;
   try {
     solver.minimize(objective, x, fx);
@@ -143,7 +137,26 @@ Points minimise(const Domain& domain, const Points& X, const Points& rest, const
   } catch (const std::logic_error&) {
     // ...or when rounding makes the search direction point uphill; the best joints seen are kept either way.
   }
-  return objective.best().rows() ? objective.best() : X;
+  return objective.best().rows() ? objective.best() : joints.joints(joints.initial());
+}
+
+// Re-samples from the new joints and runs again until the sample counts stop changing (section 4.1); `samples`
+// ends as the last round's.
+template <typename MakeParametrisation>
+Points fit_in_rounds(const Domain& domain, Points joints, const Points& rest, const Segments& E, double h,
+                     const FitOptions& options, const Normalisation& units, FitResult& result, Samples& samples,
+                     MakeParametrisation make_parametrisation) {
+  std::vector<int> previous_counts;
+  for (int round = 0; round < options.max_rounds && !result.cancelled; ++round) {
+    samples = sample_graph(joints, E, h);
+    const std::vector<int> counts = samples_per_segment(samples, static_cast<int>(E.rows()));
+    if (counts == previous_counts) break;
+    previous_counts = counts;
+    ++result.rounds;
+    const auto parametrisation = make_parametrisation(joints);
+    joints = minimise(domain, *parametrisation, rest, E, samples, options, units, h, result.rounds - 1, result);
+  }
+  return joints;
 }
 
 }  // namespace
@@ -154,7 +167,8 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   validate_graph(X, E);
   check_options(options, X.rows());
   const Domain caller_domain = prepare_domain(V, T);
-  const Normalisation units{0.5 * (caller_domain.bbox_min + caller_domain.bbox_max), 1.0 / caller_domain.bbox_diagonal()};
+  const Normalisation units{0.5 * (caller_domain.bbox_min + caller_domain.bbox_max),
+                            1.0 / caller_domain.bbox_diagonal()};
   const Domain domain = prepare_domain(units.apply(V), T);
   const double h = options.h > 0 ? options.h * units.scale : options.h_fraction;
 
@@ -169,27 +183,25 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   result.flipped = caller_domain.flipped;
   result.warnings = caller_domain.warnings;
 
-  // Re-sample from the new joints and run again until the sample counts stop changing (section 4.1).
-  const Points rest = units.apply(X);
+  Points rest = units.apply(X);
   Points joints = rest;
-  Samples samples;
-  std::vector<int> previous_counts;
-  for (int round = 0; round < options.max_rounds && !result.cancelled; ++round) {
-    samples = sample_graph(joints, E, h);
-    const std::vector<int> counts = samples_per_segment(samples, static_cast<int>(E.rows()));
-    if (counts == previous_counts) break;
-    previous_counts = counts;
-    ++result.rounds;
-    if (!free_joints.empty()) joints = minimise(domain, joints, rest, E, samples, free_joints, options, units, h, round, result);
+  Samples samples = sample_graph(joints, E, h);
+  if (options.align && options.fixed_joints.empty()) {
+    joints = fit_in_rounds(domain, joints, rest, E, h, options, units, result, samples,
+                           [&](const Points& start) { return std::make_unique<AxisScaleTranslation>(start, h); });
+    rest = joints;  // the template's shape, in its new place and proportions
   }
+  if (options.move_joints && !free_joints.empty() && !result.cancelled)
+    joints = fit_in_rounds(domain, joints, rest, E, h, options, units, result, samples,
+                           [&](const Points& start) { return std::make_unique<FreeJoints>(start, free_joints, h); });
   if (result.cancelled) {
     result.joints = X;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
 
-  const Energy final_energy = evaluate_energy(domain, joints, E, samples, options.gamma, options.method, options.threads,
-                                              options.keep_rest_shape ? &rest : nullptr);
+  const Energy final_energy = evaluate_energy(domain, joints, E, samples, options.gamma, options.method,
+                                              options.threads, options.keep_rest_shape ? &rest : nullptr);
   const Points P = sample_positions(joints, E, samples);
   result.joints = units.revert(joints);
   result.samples = units.revert(P);

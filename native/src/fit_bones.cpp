@@ -2,8 +2,8 @@
 
 namespace graphcvt {
 
-BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones,
-                        const FitOptions& options, const SkeletonOptions& skeleton_options) {
+BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones, const FitOptions& options,
+                        const SkeletonOptions& skeleton_options) {
   validate_bones(bones);
   BoneFitResult result;
   result.graph = skeleton_to_graph(bones, skeleton_options);
@@ -19,7 +19,8 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   }
   for (const Bone& bone : bones) result.names.push_back(bone.name);
   result.vertex_labels.reserve(result.fit.vertex_labels.size());
-  for (int segment : result.fit.vertex_labels) result.vertex_labels.push_back(group_of_bone[result.graph.segment_bone[segment]]);
+  for (int segment : result.fit.vertex_labels)
+    result.vertex_labels.push_back(group_of_bone[result.graph.segment_bone[segment]]);
   return result;
 }
 

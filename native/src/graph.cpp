@@ -21,8 +21,8 @@ void validate_graph(const Points& X, const Segments& E) {
       throw std::invalid_argument(name + " has a joint index out of range [0, " + std::to_string(X.rows()) + ")");
     if (i == j) throw std::invalid_argument(name + " is a self-loop (joint " + std::to_string(i) + ")");
     if (X.row(i) == X.row(j))
-      throw std::invalid_argument(name + " has zero length (joints " + std::to_string(i) + " and " +
-                                  std::to_string(j) + " coincide)");
+      throw std::invalid_argument(name + " has zero length (joints " + std::to_string(i) + " and " + std::to_string(j) +
+                                  " coincide)");
     if (!seen.insert({std::min(i, j), std::max(i, j)}).second)
       throw std::invalid_argument(name + " duplicates an earlier segment between joints " + std::to_string(i) +
                                   " and " + std::to_string(j));

@@ -1,7 +1,7 @@
 #include "graphcvt/sampling.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 

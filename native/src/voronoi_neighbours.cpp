@@ -28,7 +28,8 @@ void group_coincident_points(const Points& P, VoronoiNeighbours& voronoi) {
   for (Eigen::Index i = 0; i < P.rows(); ++i) {
     if (!P.row(i).allFinite())
       throw std::invalid_argument("point " + std::to_string(i) + " has a non-finite coordinate");
-    const auto [it, is_new] = site_at.insert({{P(i, 0), P(i, 1), P(i, 2)}, static_cast<int>(voronoi.site_point.size())});
+    const auto [it, is_new] =
+        site_at.insert({{P(i, 0), P(i, 1), P(i, 2)}, static_cast<int>(voronoi.site_point.size())});
     if (is_new) {
       voronoi.site_point.push_back(static_cast<int>(i));
       voronoi.site_multiplicity.push_back(0);

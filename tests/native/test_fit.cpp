@@ -82,6 +82,24 @@ TEST(fit, figure_5_chain_zigzags_without_regularisation_and_is_straight_with_it)
   EXPECT_GT(chain_deviation(zigzag.joints), 3 * chain_deviation(straight.joints));
 }
 
+// Alignment alone moves the graph as a whole: a shrunken, shifted copy of a chain is scaled and moved along the
+// box's axis while its shape (straight, evenly spaced) is kept exactly.
+TEST(fit, alignment_places_and_stretches_the_whole_graph) {
+  const Mesh mesh = box(Vec3(-2, -0.3, -0.3), Vec3(2, 0.3, 0.3));
+  Points X(3, 3);
+  X << 0.2, 0.05, 0.0, 0.6, 0.05, 0.0, 1.0, 0.05, 0.0;
+  Segments E(2, 2);
+  E << 0, 1, 1, 2;
+  FitOptions options;
+  options.align = true;
+  options.move_joints = false;
+  const FitResult fit = fit_graph(mesh.V, mesh.T, X, E, options);
+  EXPECT_NEAR(fit.joints(1, 0), 0.0, 0.05);                                          // centred
+  EXPECT_GT(fit.joints(2, 0) - fit.joints(0, 0), 2.4);                               // stretched from 0.8 along the box
+  EXPECT_NEAR(fit.joints(1, 0), 0.5 * (fit.joints(0, 0) + fit.joints(2, 0)), 1e-9);  // still evenly spaced
+  EXPECT_NEAR(fit.joints(0, 1), fit.joints(2, 1), 1e-12);                            // still straight
+}
+
 TEST(fit, fixed_joints_do_not_move) {
   const Mesh mesh = l_solid();
   Points X(3, 3);
@@ -121,8 +139,8 @@ TEST(fit, outputs_are_consistent) {
 // (It does not yet bring the joints back closer to the artist's: see docs/accuracy.md for the measured drift.)
 TEST(fit, real_characters_scaled_and_jittered_rigs_fit_cleanly) {
   if (data_dir().empty()) GTEST_SKIP() << "shared character data not found";
-  for (const std::string name : {"Animated_Men_Characters_-_Feb_2019__Male_Casual", "Farm_Animals_Animated__-_Jun_2018__Horse",
-                                 "Animals_Pack_-_Oct_2016__Chick"}) {
+  for (const std::string name : {"Animated_Men_Characters_-_Feb_2019__Male_Casual",
+                                 "Farm_Animals_Animated__-_Jun_2018__Horse", "Animals_Pack_-_Oct_2016__Chick"}) {
     const Mesh mesh = character_mesh(name);
     std::vector<Bone> bones = read_skeleton_json(data_dir() + "/" + name + ".json");
     const Vec3 lo = mesh.V.colwise().minCoeff(), hi = mesh.V.colwise().maxCoeff();
@@ -143,7 +161,8 @@ TEST(fit, real_characters_scaled_and_jittered_rigs_fit_cleanly) {
     EXPECT_LT(fit.fit.energy_history.back(), fit.fit.energy_history.front()) << name;
     for (const auto& [head, tail] : fit.head_tail) {
       EXPECT_TRUE(head.allFinite() && tail.allFinite()) << name;
-      EXPECT_TRUE((head.array() >= lo.array() - 0.5 * diagonal).all() && (head.array() <= hi.array() + 0.5 * diagonal).all())
+      EXPECT_TRUE((head.array() >= lo.array() - 0.5 * diagonal).all() &&
+                  (head.array() <= hi.array() + 0.5 * diagonal).all())
           << name;
     }
     ASSERT_EQ(fit.vertex_labels.size(), static_cast<std::size_t>(mesh.V.rows()));

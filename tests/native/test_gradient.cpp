@@ -6,6 +6,7 @@
 
 #include "graphcvt/domain.h"
 #include "graphcvt/energy.h"
+#include "graphcvt/joint_parametrisation.h"
 #include "graphcvt/regularisation.h"
 #include "test_meshes.h"
 
@@ -48,7 +49,9 @@ void expect_gradient_matches(const Mesh& mesh, const std::string& name, double g
     const Points numeric = finite_difference_gradient(
         [&](const Points& X) { return evaluate_energy(domain, X, g.E, samples, gamma).value; }, g.X, step);
     EXPECT_LE((numeric - energy.gradient).norm(), 1e-5 * energy.gradient.norm())
-        << name << " seed " << seed << "\nanalytic\n" << energy.gradient << "\nnumeric\n" << numeric;
+        << name << " seed " << seed << "\nanalytic\n"
+        << energy.gradient << "\nnumeric\n"
+        << numeric;
   }
 }
 
@@ -89,6 +92,53 @@ TEST(gradient, regularisation_vanishes_on_a_straight_evenly_spaced_chain) {
   X(1, 1) = 0.5;  // bend joint 1: r_1 = (0, 0.5, 0), r_2 = (0, -0.25, 0)
   grad.setZero();
   EXPECT_DOUBLE_EQ(dirichlet_energy(X, E, grad), 0.25 + 0.0625);
+}
+
+// The chain rule of each parametrisation: dF/dtheta against finite differences of F(X(theta)).
+TEST(gradient, parametrisations_pull_the_gradient_back_exactly) {
+  const Mesh mesh = l_solid();
+  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const RandomGraph g = random_tree(domain.bbox_min, domain.bbox_max, 4);
+  const Samples samples = sample_graph(g.X, g.E, 0.2);
+  const FreeJoints free(g.X, {0, 2, 3, 5}, 0.05);
+  const AxisScaleTranslation axes(g.X, 0.05);
+  for (const JointParametrisation* map :
+       {static_cast<const JointParametrisation*>(&free), static_cast<const JointParametrisation*>(&axes)}) {
+    Eigen::VectorXd theta = map->initial();
+    theta += 0.01 * Eigen::VectorXd::LinSpaced(theta.size(), -1, 1);
+    auto F = [&](const Eigen::VectorXd& t) {
+      return evaluate_energy(domain, map->joints(t), g.E, samples, 0.05).value;
+    };
+    const Eigen::VectorXd grad =
+        map->pull_back(theta, evaluate_energy(domain, map->joints(theta), g.E, samples, 0.05).gradient);
+    Eigen::VectorXd numeric(theta.size());
+    for (Eigen::Index i = 0; i < theta.size(); ++i) {
+      Eigen::VectorXd plus = theta, minus = theta;
+      plus[i] += 1e-6;
+      minus[i] -= 1e-6;
+      numeric[i] = (F(plus) - F(minus)) / 2e-6;
+    }
+    EXPECT_LE((numeric - grad).norm(), 1e-5 * grad.norm());
+  }
+  EXPECT_EQ(free.joints(free.initial()), g.X);
+  EXPECT_LE((axes.joints(axes.initial()) - g.X).norm(), 1e-15);
+}
+
+TEST(gradient, rest_shape_regularisation_vanishes_at_the_rest_shape_and_matches_differences) {
+  const RandomGraph g = random_tree(Vec3(-1, -1, -1), Vec3(1, 1, 1), 8);
+  Points grad = Points::Zero(g.X.rows(), 3);
+  EXPECT_EQ(dirichlet_energy(g.X, g.E, grad, &g.X), 0.0);
+  EXPECT_EQ(grad.norm(), 0.0);
+  const Points moved = g.X + random_points(6, Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1), 3);
+  grad.setZero();
+  dirichlet_energy(moved, g.E, grad, &g.X);
+  const Points numeric = finite_difference_gradient(
+      [&](const Points& X) {
+        Points unused = Points::Zero(X.rows(), 3);
+        return dirichlet_energy(X, g.E, unused, &g.X);
+      },
+      moved, 1e-6);
+  EXPECT_LE((numeric - grad).norm(), 1e-7 * grad.norm());
 }
 
 }  // namespace

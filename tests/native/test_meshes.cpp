@@ -51,17 +51,15 @@ Mesh extruded_star_polygon(const std::vector<Eigen::Vector2d>& polygon, const Ei
   std::vector<Eigen::Vector3i> t;
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n;
-    t.emplace_back(bottom, j, i);          // bottom faces -z
-    t.emplace_back(top, n + i, n + j);     // top faces +z
-    t.emplace_back(i, j, n + j);           // side
+    t.emplace_back(bottom, j, i);       // bottom faces -z
+    t.emplace_back(top, n + i, n + j);  // top faces +z
+    t.emplace_back(i, j, n + j);        // side
     t.emplace_back(i, n + j, n + i);
   }
   return from_lists(v, t);
 }
 
-Mesh l_solid() {
-  return extruded_star_polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, {0.5, 0.5}, 0, 1);
-}
+Mesh l_solid() { return extruded_star_polygon({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, {0.5, 0.5}, 0, 1); }
 
 Mesh y_solid(double length, double width) {
   std::vector<Eigen::Vector2d> polygon;
@@ -205,8 +203,10 @@ Points random_points(int count, const Vec3& lo, const Vec3& hi, unsigned seed) {
 
 std::string data_dir() {
   std::filesystem::path dir;
-  if (const char* env = std::getenv("GRAPHCVT_DATA_DIR")) dir = env;
-  else dir = std::filesystem::path(GRAPHCVT_SOURCE_DIR) / ".." / "shared" / "data" / "quaternius";
+  if (const char* env = std::getenv("GRAPHCVT_DATA_DIR"))
+    dir = env;
+  else
+    dir = std::filesystem::path(GRAPHCVT_SOURCE_DIR) / ".." / "shared" / "data" / "quaternius";
   return std::filesystem::is_directory(dir) ? dir.string() : std::string();
 }
 

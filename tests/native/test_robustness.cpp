@@ -55,7 +55,9 @@ void expect_robust(const Mesh& mesh, const std::string& name, double mass_tolera
 
 // The cells are the same to rounding; the fits stop where the tolerances of section 5 stop them, which rounding
 // moves by a few 1e-4 of the solid's size.
-TEST(robustness, t_junctions_give_the_same_cells_and_fit) { expect_robust(with_t_junctions(clean_solid()), "t", 1e-9, 1e-3); }
+TEST(robustness, t_junctions_give_the_same_cells_and_fit) {
+  expect_robust(with_t_junctions(clean_solid()), "t", 1e-9, 1e-3);
+}
 
 TEST(robustness, skinny_triangles_give_the_same_cells_and_fit) {
   expect_robust(with_skinny_triangles(clean_solid()), "skinny", 1e-9, 1e-3);
@@ -81,11 +83,13 @@ TEST(robustness, holes_keep_results_finite_and_close) {
 
 TEST(robustness, overlapping_components_are_counted_with_their_winding) {
   // Two overlapping boxes: the overlap is inside twice, in the soup's volume and in the cells alike.
-  const Mesh mesh = merged(box(Vec3(-0.7, -0.2, 0), Vec3(0.2, 0.2, 0.3)), box(Vec3(-0.2, -0.6, 0), Vec3(0.7, 0.6, 0.3)));
+  const Mesh mesh =
+      merged(box(Vec3(-0.7, -0.2, 0), Vec3(0.2, 0.2, 0.3)), box(Vec3(-0.2, -0.6, 0), Vec3(0.7, 0.6, 0.3)));
   const Domain domain = prepare_domain(mesh.V, mesh.T);
   EXPECT_NEAR(domain.volume, 0.9 * 0.4 * 0.3 + 0.9 * 1.2 * 0.3, 1e-12);
   double mass = 0;
-  for (const CellMoments& cell : clipped_cells(domain, random_points(30, domain.bbox_min, domain.bbox_max, 2), ClipMethod::fast))
+  for (const CellMoments& cell :
+       clipped_cells(domain, random_points(30, domain.bbox_min, domain.bbox_max, 2), ClipMethod::fast))
     mass += cell.mass;
   EXPECT_NEAR(mass, domain.volume, 1e-9 * domain.volume);
   const Graph g = y_graph();

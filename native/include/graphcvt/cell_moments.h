@@ -7,9 +7,9 @@
 namespace graphcvt {
 
 struct CellMoments {
-  double mass = 0;                     // m_k = integral of 1 over Vor(p_k) ∩ Omega
-  Vec3 first_moment = Vec3::Zero();    // integral of x; the centroid c_k is first_moment / mass (Eq. 7)
-  double energy = 0;                   // f(p_k) = integral of |x - p_k|^2 (Eq. 1)
+  double mass = 0;                   // m_k = integral of 1 over Vor(p_k) ∩ Omega
+  Vec3 first_moment = Vec3::Zero();  // integral of x; the centroid c_k is first_moment / mass (Eq. 7)
+  double energy = 0;                 // f(p_k) = integral of |x - p_k|^2 (Eq. 1)
 
   // Adds the oriented tetrahedron (p, q1, q2, q3), U_i = q_i - p:
   // V = det(U1,U2,U3)/6, energy += V/10 (U1.U1 + U2.U2 + U3.U3 + U1.U2 + U2.U3 + U3.U1) (section 4.3).
@@ -18,7 +18,8 @@ struct CellMoments {
     const double v = u1.dot(u2.cross(u3)) / 6.0;
     mass += v;
     first_moment += v * 0.25 * (p + q1 + q2 + q3);
-    energy += v / 10.0 * (u1.squaredNorm() + u2.squaredNorm() + u3.squaredNorm() + u1.dot(u2) + u2.dot(u3) + u3.dot(u1));
+    energy +=
+        v / 10.0 * (u1.squaredNorm() + u2.squaredNorm() + u3.squaredNorm() + u1.dot(u2) + u2.dot(u3) + u3.dot(u1));
   }
 
   // The centroid c_k, or the apex p when the cell is empty (never NaN).

@@ -13,36 +13,39 @@
 namespace graphcvt {
 
 struct FitOptions {
-  double gamma = 0.02;             // regularisation weight (Eq. 6), 3D default of the paper
-  bool keep_rest_shape = false;    // measure R from the starting graph's Laplacian (regularisation.h)
-  double h = 0;                    // sampling interval in mesh units; <= 0: h_fraction of the bbox diagonal
-  double h_fraction = 0.02;        // section 4.1
-  std::vector<int> fixed_joints;   // joints that do not move
-  int max_iterations = 200;        // L-BFGS iterations per round
-  int max_rounds = 8;              // re-sampling rounds
-  double gradient_tolerance = 1e-7;  // |grad F| in normalised units (bbox diagonal 1), section 5
-  double decrease_tolerance = 1e-10; // decrease of F between iterations, normalised units
+  double gamma = 0.02;                // regularisation weight (Eq. 6), 3D default of the paper
+  bool keep_rest_shape = false;       // measure R from the starting graph's Laplacian (regularisation.h)
+  bool align = false;                 // first move the graph as a whole: axis scales and translation minimising F
+                                      // (joint_parametrisation.h); ignored when joints are fixed
+  bool move_joints = true;            // then move the joints one by one (the paper's fit)
+  double h = 0;                       // sampling interval in mesh units; <= 0: h_fraction of the bbox diagonal
+  double h_fraction = 0.02;           // section 4.1
+  std::vector<int> fixed_joints;      // joints that do not move
+  int max_iterations = 200;           // L-BFGS iterations per round
+  int max_rounds = 8;                 // re-sampling rounds
+  double gradient_tolerance = 1e-7;   // |grad F| in normalised units (bbox diagonal 1), section 5
+  double decrease_tolerance = 1e-10;  // decrease of F between iterations, normalised units
   ClipMethod method = ClipMethod::fast;
-  int threads = 0;                 // 0 = all cores
+  int threads = 0;  // 0 = all cores
   // Called after each L-BFGS iteration with (round, iteration, F in caller units); returning false cancels.
   std::function<bool(int, int, double)> progress;
 };
 
 struct FitResult {
-  Points joints;                   // fitted X*, caller's units
-  Points samples;                  // final samples
-  std::vector<int> sample_edge;    // segment of each sample
+  Points joints;                 // fitted X*, caller's units
+  Points samples;                // final samples
+  std::vector<int> sample_edge;  // segment of each sample
   std::vector<double> sample_lambda;
-  std::vector<double> sample_mass; // m_k of each sample's clipped cell
-  Points sample_centroid;          // c_k
-  std::vector<int> vertex_labels;  // segment of the nearest sample, per mesh vertex
-  int iterations = 0;              // L-BFGS iterations over all rounds
-  int evaluations = 0;             // F + grad F evaluations
+  std::vector<double> sample_mass;  // m_k of each sample's clipped cell
+  Points sample_centroid;           // c_k
+  std::vector<int> vertex_labels;   // segment of the nearest sample, per mesh vertex
+  int iterations = 0;               // L-BFGS iterations over all rounds
+  int evaluations = 0;              // F + grad F evaluations
   int rounds = 0;
   std::vector<double> energy_history;         // F after each iteration, caller's units
   std::vector<double> gradient_norm_history;  // |grad F| after each iteration, caller's units
-  double volume = 0;               // |Omega|
-  bool flipped = false;            // the soup faced inward and was flipped
+  double volume = 0;                          // |Omega|
+  bool flipped = false;                       // the soup faced inward and was flipped
   bool cancelled = false;
   std::vector<std::string> warnings;
   double seconds = 0;

@@ -10,11 +10,11 @@
 namespace graphcvt {
 
 struct BoneFitResult {
-  std::vector<std::string> names;                 // every input bone, in input order
-  std::vector<std::pair<Vec3, Vec3>> head_tail;   // new (head, tail) per input bone
-  std::vector<std::string> group_names;           // the fitted bones, which receive vertex groups
-  std::vector<int> vertex_labels;                 // per mesh vertex: index into group_names
-  FitResult fit;                                  // the graph fit underneath
+  std::vector<std::string> names;                // every input bone, in input order
+  std::vector<std::pair<Vec3, Vec3>> head_tail;  // new (head, tail) per input bone
+  std::vector<std::string> group_names;          // the fitted bones, which receive vertex groups
+  std::vector<int> vertex_labels;                // per mesh vertex: index into group_names
+  FitResult fit;                                 // the graph fit underneath
   SkeletonGraph graph;
 };
 

@@ -15,8 +15,8 @@ class ObservedLineSearch {
 
   // Foo must provide `void on_iteration(Scalar fx, const Vector& x, const Vector& grad)`.
   template <typename Foo>
-  static void LineSearch(Foo& f, Scalar& fx, Vector& x, Vector& grad, Scalar& step, const Vector& drt,
-                         const Vector& xp, const LBFGSpp::LBFGSParam<Scalar>& param) {
+  static void LineSearch(Foo& f, Scalar& fx, Vector& x, Vector& grad, Scalar& step, const Vector& drt, const Vector& xp,
+                         const LBFGSpp::LBFGSParam<Scalar>& param) {
     LBFGSpp::LineSearchNocedalWright<Scalar>::LineSearch(f, fx, x, grad, step, drt, xp, param);
     f.on_iteration(fx, x, grad);
   }

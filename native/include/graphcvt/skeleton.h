@@ -10,12 +10,12 @@ namespace graphcvt {
 
 struct Bone {
   std::string name;
-  std::string parent;      // empty: no parent
+  std::string parent;  // empty: no parent
   Vec3 head = Vec3::Zero();
   Vec3 tail = Vec3::Zero();
   bool connected = false;  // head is glued to the parent's tail
   bool deform = true;
-  bool fit = true;         // the user's choice; a bone takes part only if fit && deform && long enough
+  bool fit = true;  // the user's choice; a bone takes part only if fit && deform && long enough
 };
 
 struct SkeletonOptions {
@@ -24,14 +24,14 @@ struct SkeletonOptions {
 
 // The graph of the fitted bones. Joints are bone ends; ends within 1e-6 of the armature size are one joint.
 struct SkeletonGraph {
-  Points joints;                    // #X by 3
-  Segments segments;                // #E by 2, (head joint, tail joint) for bones, (ancestor end, head) for links
-  std::vector<int> segment_bone;    // #E: the bone a segment's cells belong to (the ancestor for a link)
+  Points joints;                  // #X by 3
+  Segments segments;              // #E by 2, (head joint, tail joint) for bones, (ancestor end, head) for links
+  std::vector<int> segment_bone;  // #E: the bone a segment's cells belong to (the ancestor for a link)
   std::vector<bool> segment_is_link;
-  std::vector<int> bone_head_joint; // #bones: joint of the head, -1 if the bone is not fitted
+  std::vector<int> bone_head_joint;  // #bones: joint of the head, -1 if the bone is not fitted
   std::vector<int> bone_tail_joint;
-  std::vector<int> carrier;         // #bones: nearest fitted ancestor of an unfitted bone (-1: none or fitted)
-  std::vector<int> fitted_bones;    // indices of the fitted bones, in input order
+  std::vector<int> carrier;       // #bones: nearest fitted ancestor of an unfitted bone (-1: none or fitted)
+  std::vector<int> fitted_bones;  // indices of the fitted bones, in input order
 };
 
 // @throws std::invalid_argument for an empty list, duplicate names, a missing parent, a cycle, non-finite ends

@@ -7,6 +7,10 @@ add_library(graphcvt SHARED
   src/polygon_clip.cpp
   src/clip_reference.cpp
   src/clip_fast.cpp
+  src/labelled_polygon.cpp
+  src/cell_polytope.cpp
+  src/soup_tree.cpp
+  src/clip_local.cpp
   src/clipped_cells.cpp
   src/regularisation.cpp
   src/energy.cpp
@@ -35,3 +39,18 @@ target_link_libraries(graphcvt_python PRIVATE graphcvt)
 add_executable(graphcvt-fit cli/graphcvt_fit.cpp)
 target_link_libraries(graphcvt-fit PRIVATE graphcvt nlohmann_json::nlohmann_json)
 set_target_properties(graphcvt-fit PROPERTIES BUILD_RPATH "$ORIGIN/../lib")
+
+# Speed benchmark (issue 4, docs/performance.md): a program built with the project, not a test.
+add_executable(graphcvt-bench-speed bench/bench_speed.cpp bench/bench_cases.cpp)
+target_link_libraries(graphcvt-bench-speed PRIVATE graphcvt nlohmann_json::nlohmann_json)
+target_compile_options(graphcvt-bench-speed PRIVATE -Wall -Wextra)
+target_compile_definitions(graphcvt-bench-speed PRIVATE
+  GRAPHCVT_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data/quaternius"
+  GRAPHCVT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+set_target_properties(graphcvt-bench-speed PROPERTIES BUILD_RPATH "$ORIGIN/../lib")
+
+# The add-on packages (legacy zip for Blender 3.4+, extension zip for 4.2+) in build/addon.
+add_custom_target(addon ALL
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/build_addon.py --build-dir ${CMAKE_BINARY_DIR}
+  DEPENDS graphcvt_python graphcvt
+  COMMENT "Packaging the Blender add-on")

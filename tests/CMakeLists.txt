@@ -7,6 +7,7 @@ add_executable(graphcvt_tests
   native/test_meshes.cpp
   native/test_sampling.cpp
   native/test_cells.cpp
+  native/test_local_clip.cpp
   native/test_gradient.cpp
   native/test_fit.cpp
   native/test_robustness.cpp
@@ -28,3 +29,14 @@ add_test(NAME python_module
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python_module PROPERTIES ENVIRONMENT "${GRAPHCVT_TEST_ENV}" TIMEOUT 1200)
+
+# The add-on: its pure-Python core with the system interpreter, then everything inside real Blender (the add-on
+# installed from the package that tools/build_addon.py makes, the way a user installs it).
+add_test(NAME addon_core
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/blender/core
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+find_program(BLENDER_EXECUTABLE blender REQUIRED)
+add_test(NAME blender_addon
+  COMMAND ${BLENDER_EXECUTABLE} --background --factory-startup --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run.py -- -q
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(blender_addon PROPERTIES ENVIRONMENT "GRAPHCVT_BUILD_DIR=${CMAKE_BINARY_DIR}" TIMEOUT 1800)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "graphcvt/clip_fast.h"
+#include "graphcvt/clip_local.h"
 #include "graphcvt/clip_reference.h"
 #include "graphcvt/voronoi_neighbours.h"
 
@@ -13,8 +14,9 @@ namespace graphcvt {
 
 ClipMethod clip_method_from_name(const std::string& name) {
   if (name == "fast") return ClipMethod::fast;
+  if (name == "local") return ClipMethod::local;
   if (name == "reference") return ClipMethod::reference;
-  throw std::invalid_argument("unknown clipping method '" + name + "' (use 'fast' or 'reference')");
+  throw std::invalid_argument("unknown clipping method '" + name + "' (use 'fast', 'local' or 'reference')");
 }
 
 namespace {
@@ -43,13 +45,18 @@ std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, Cl
 #pragma omp parallel num_threads(thread_count)
   {
     FastClipScratch scratch;
+    LocalClipScratch local_scratch;
 #pragma omp for schedule(dynamic, 1)
     for (int site = 0; site < site_count; ++site) {
       try {
         const Vec3 p = P.row(voronoi.site_point[site]);
         const std::vector<BisectorPlane> planes = site_planes(P, voronoi, site);
-        site_cells[site] = method == ClipMethod::fast ? clip_cell_fast(domain, p, planes, scratch)
-                                                      : clip_cell_reference(domain, p, planes);
+        if (method == ClipMethod::reference)
+          site_cells[site] = clip_cell_reference(domain, p, planes);
+        else if (method == ClipMethod::local && domain.tree)
+          site_cells[site] = clip_cell_local(domain, p, planes, local_scratch);
+        else
+          site_cells[site] = clip_cell_fast(domain, p, planes, scratch);
       } catch (const std::exception& e) {
 #pragma omp critical
         error = e.what();

@@ -1,8 +1,13 @@
 #include "graphcvt/domain.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "graphcvt/soup_tree.h"
 
 namespace graphcvt {
 
@@ -13,6 +18,39 @@ double signed_volume(const Points& V, const Triangles& T) {
     six_volume += a.dot(b.cross(c));
   }
   return six_volume / 6.0;
+}
+
+bool is_closed(const Points& V, const Triangles& T) {
+  // One id per distinct position: sort the vertices lexicographically and number the runs of equal rows.
+  std::vector<int> order(V.rows());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return V(a, 0) < V(b, 0) ||
+           (V(a, 0) == V(b, 0) && (V(a, 1) < V(b, 1) || (V(a, 1) == V(b, 1) && V(a, 2) < V(b, 2))));
+  });
+  std::vector<int> id(V.rows());
+  int next = -1;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (i == 0 || V.row(order[i]) != V.row(order[i - 1])) ++next;
+    id[order[i]] = next;
+  }
+  // Each directed edge as (smaller id, larger id) with +1 or -1 for its direction; every group must sum to 0.
+  std::vector<std::pair<std::pair<int, int>, int>> edges;
+  edges.reserve(3 * T.rows());
+  for (Eigen::Index t = 0; t < T.rows(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const int a = id[T(t, c)], b = id[T(t, (c + 1) % 3)];
+      if (a != b) edges.push_back({{std::min(a, b), std::max(a, b)}, a < b ? 1 : -1});
+    }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size();) {
+    int balance = 0;
+    std::size_t j = i;
+    for (; j < edges.size() && edges[j].first == edges[i].first; ++j) balance += edges[j].second;
+    if (balance != 0) return false;
+    i = j;
+  }
+  return true;
 }
 
 namespace {
@@ -59,6 +97,8 @@ Domain prepare_domain(const Points& V, const Triangles& T) {
     for (int c = 0; c < 3; ++c)
       for (int k = 0; k < 3; ++k) domain.corners[t * 9 + c * 3 + k] = V(corner_vertex[c], k);
   }
+  domain.closed = is_closed(V, T);
+  if (domain.closed) domain.tree = std::make_shared<const SoupTree>(domain.corners);
   return domain;
 }
 

@@ -45,7 +45,7 @@ TEST(cells, masses_sum_to_the_volume_on_closed_meshes) {
     const Domain domain = prepare_domain(mesh.V, mesh.T);
     for (unsigned seed = 1; seed <= 3; ++seed) {
       const Points P = random_points(40, domain.bbox_min, domain.bbox_max, seed);
-      for (ClipMethod method : {ClipMethod::fast, ClipMethod::reference}) {
+      for (ClipMethod method : {ClipMethod::fast, ClipMethod::local, ClipMethod::reference}) {
         const double mass = total_mass(clipped_cells(domain, P, method));
         EXPECT_NEAR(mass, domain.volume, 1e-9 * domain.volume) << name << " seed " << seed;
       }
@@ -81,17 +81,19 @@ TEST(cells, points_on_a_line_in_a_box_give_analytic_slabs) {
 
 void expect_fast_equals_reference(const Mesh& mesh, const Points& P, const std::string& what) {
   const Domain domain = prepare_domain(mesh.V, mesh.T);
-  const std::vector<CellMoments> fast = clipped_cells(domain, P, ClipMethod::fast);
   const std::vector<CellMoments> reference = clipped_cells(domain, P, ClipMethod::reference);
-  const double diagonal = domain.bbox_diagonal();
-  // Relative to the whole: a cell's mass against |Omega|, its moment against |Omega| diag, its energy against
-  // |Omega| diag^2 (a nearly empty cell has no meaningful relative error of its own).
-  for (Eigen::Index k = 0; k < P.rows(); ++k) {
-    EXPECT_NEAR(fast[k].mass, reference[k].mass, 1e-9 * domain.volume) << what << " sample " << k;
-    EXPECT_LE((fast[k].first_moment - reference[k].first_moment).norm(), 1e-9 * domain.volume * diagonal) << what;
-    EXPECT_NEAR(fast[k].energy, reference[k].energy, 1e-9 * domain.volume * diagonal * diagonal) << what;
-    if (reference[k].mass > 1e-3 * domain.volume)
-      EXPECT_NEAR(fast[k].mass / reference[k].mass, 1.0, 1e-9) << what << " sample " << k;
+  for (ClipMethod method : {ClipMethod::fast, ClipMethod::local}) {
+    const std::vector<CellMoments> fast = clipped_cells(domain, P, method);
+    const double diagonal = domain.bbox_diagonal();
+    // Relative to the whole: a cell's mass against |Omega|, its moment against |Omega| diag, its energy against
+    // |Omega| diag^2 (a nearly empty cell has no meaningful relative error of its own).
+    for (Eigen::Index k = 0; k < P.rows(); ++k) {
+      EXPECT_NEAR(fast[k].mass, reference[k].mass, 1e-9 * domain.volume) << what << " sample " << k;
+      EXPECT_LE((fast[k].first_moment - reference[k].first_moment).norm(), 1e-9 * domain.volume * diagonal) << what;
+      EXPECT_NEAR(fast[k].energy, reference[k].energy, 1e-9 * domain.volume * diagonal * diagonal) << what;
+      if (reference[k].mass > 1e-3 * domain.volume)
+        EXPECT_NEAR(fast[k].mass / reference[k].mass, 1.0, 1e-9) << what << " sample " << k;
+    }
   }
 }
 

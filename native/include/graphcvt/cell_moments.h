@@ -11,11 +11,11 @@ struct CellMoments {
   Vec3 first_moment = Vec3::Zero();  // integral of x; the centroid c_k is first_moment / mass (Eq. 7)
   double energy = 0;                 // f(p_k) = integral of |x - p_k|^2 (Eq. 1)
 
-  // Adds the oriented tetrahedron (p, q1, q2, q3), U_i = q_i - p:
+  // Adds the oriented tetrahedron (p, q1, q2, q3), U_i = q_i - p, counted `weight` times (a winding number):
   // V = det(U1,U2,U3)/6, energy += V/10 (U1.U1 + U2.U2 + U3.U3 + U1.U2 + U2.U3 + U3.U1) (section 4.3).
-  void add_tetrahedron(const Vec3& p, const Vec3& q1, const Vec3& q2, const Vec3& q3) {
+  void add_tetrahedron(const Vec3& p, const Vec3& q1, const Vec3& q2, const Vec3& q3, double weight = 1.0) {
     const Vec3 u1 = q1 - p, u2 = q2 - p, u3 = q3 - p;
-    const double v = u1.dot(u2.cross(u3)) / 6.0;
+    const double v = weight * u1.dot(u2.cross(u3)) / 6.0;
     mass += v;
     first_moment += v * 0.25 * (p + q1 + q2 + q3);
     energy +=

@@ -14,6 +14,8 @@ struct BisectorPlane {
 
   BisectorPlane(const Vec3& p, const Vec3& q)
       : normal(q - p), offset(normal.dot(0.5 * (p + q))), midpoint(0.5 * (p + q)) {}
+  // The plane through `point` keeping the side opposite to `normal`.
+  static BisectorPlane through(const Vec3& point, const Vec3& normal) { return {point - normal, point + normal}; }
   double side(const Vec3& x) const { return normal.dot(x) - offset; }
 };
 

@@ -1,6 +1,7 @@
 // Clipped Voronoi cells Vor(p_k) ∩ Omega of a point set, computed in parallel with a deterministic result.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "graphcvt/cell_moments.h"
@@ -8,7 +9,10 @@
 
 namespace graphcvt {
 
-enum class ClipMethod { fast, reference };
+// fast: clip_fast, the per-triangle pipeline; local: clip_local for a closed soup (clip_fast otherwise), which
+// touches only the triangles near each cell; reference: the paper's whole-soup clipping. All three give the same
+// cells (tested to 1e-9).
+enum class ClipMethod { fast, local, reference };
 
 // @throws std::invalid_argument for an unknown name
 ClipMethod clip_method_from_name(const std::string& name);

@@ -1,12 +1,15 @@
 // The domain Omega: the inside of a triangle soup, prepared once for clipping.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "graphcvt/types.h"
 
 namespace graphcvt {
+
+class SoupTree;
 
 // A triangle soup made ready for clipping: validated, faces turned outward, triangles flattened to corner
 // coordinates (9 doubles per triangle) so that the clippers read them without indirection.
@@ -16,6 +19,8 @@ struct Domain {
   bool flipped = false;         // the input faced inward and was turned outward
   Vec3 bbox_min, bbox_max;      // bounding box of the vertices that triangles use
   std::vector<std::string> warnings;
+  bool closed = false;                   // every edge (by position) is matched by one running the other way
+  std::shared_ptr<const SoupTree> tree;  // the triangles' bounding volume hierarchy (closed soups only)
 
   std::size_t triangle_count() const { return corners.size() / 9; }
   double bbox_diagonal() const { return (bbox_max - bbox_min).norm(); }
@@ -31,5 +36,9 @@ Domain prepare_domain(const Points& V, const Triangles& T);
 
 // The signed volume sum det(a,b,c)/6 of a soup (positive for outward faces); no validation.
 double signed_volume(const Points& V, const Triangles& T);
+
+// Whether the soup is closed and consistently oriented: vertices at the same position are one vertex, and every
+// edge a -> b has as many triangles running b -> a. Degenerate edges (a = b) are ignored.
+bool is_closed(const Points& V, const Triangles& T);
 
 }  // namespace graphcvt

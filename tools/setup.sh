@@ -6,7 +6,7 @@ packages=(
   libcgal-dev libeigen3-dev liblbfgspp-dev nlohmann-json3-dev pybind11-dev python3-dev
   libgtest-dev libgmock-dev
   python3-numpy python3-pytest python3-matplotlib
-  blender
+  blender xvfb xauth
 )
 missing=()
 for p in "${packages[@]}"; do

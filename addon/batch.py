@@ -1,0 +1,164 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Headless fitting, with the add-on's own pipeline:
+
+    blender --background FILE.blend --python batch.py -- --armature NAME [--mesh NAME ...] [--gamma G]
+            [--output OUT.blend] [--report REPORT.json]
+    blender --background FILE.blend --python batch.py -- --all [...]
+
+Without --mesh an armature is fitted to the meshes it already deforms (Armature modifier) or parents; --all does
+that for every armature of the scene. Exit code 0 on success; otherwise 1 (fit) or 2 (arguments) with a one-line
+error on stderr, and nothing saved. Run it from the installed add-on, or from a source checkout after a build
+(addon/batch.py then finds the module in $GRAPHCVT_BUILD_DIR/python, default build/python)."""
+
+import argparse
+import importlib.util
+import json
+import os
+import sys
+from dataclasses import asdict
+from importlib import import_module
+from pathlib import Path
+
+PACKAGE = "cvt_armature_fit"
+
+
+class ArgumentError(Exception):
+    pass
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse would print the usage too: keep the error to one line
+        raise ArgumentError(message)
+
+
+def parse_arguments(argv):
+    parser = Parser(prog="batch.py", description="Fit armatures into meshes with CVT Armature Fit.")
+    which = parser.add_mutually_exclusive_group(required=True)
+    which.add_argument("--armature", help="name of the armature object to fit")
+    which.add_argument("--all", action="store_true", help="fit every armature to the meshes it deforms or parents")
+    parser.add_argument("--mesh", action="append", default=[], metavar="NAME",
+                        help="a mesh object to fit into (repeat for several); default: the armature's meshes")
+    parser.add_argument("--gamma", type=float, default=0.02, help="regularisation weight (default 0.02)")
+    parser.add_argument("--keep-shape", action="store_true",
+                        help="regularise towards the rig's own angles at its joints")
+    parser.add_argument("--sampling", type=float, default=0.02,
+                        help="sampling interval as a fraction of the bbox diagonal (default 0.02)")
+    parser.add_argument("--bones", choices=("deform", "selected"), default="deform",
+                        help="fit every deform bone, or the selected ones as saved in the file")
+    parser.add_argument("--group-prefix", default="", help='vertex group name prefix, e.g. "DEF-" for Rigify')
+    parser.add_argument("--no-groups", action="store_true", help="do not write vertex groups")
+    parser.add_argument("--no-bind", action="store_true", help="add no Armature modifier, set no parent")
+    parser.add_argument("--drop-other-groups", action="store_true",
+                        help="remove vertex groups whose names are not fitted bones")
+    parser.add_argument("--output", type=Path, help="save the fitted file here")
+    parser.add_argument("--report", type=Path, help="write a JSON report here")
+    arguments = parser.parse_args(argv)
+    if arguments.all and arguments.mesh:
+        parser.error("--mesh goes with --armature, not with --all")
+    if not arguments.gamma >= 0:
+        parser.error(f"--gamma must be >= 0, not {arguments.gamma}")
+    if not 0 < arguments.sampling <= 0.5:
+        parser.error(f"--sampling must be in (0, 0.5], not {arguments.sampling}")
+    return arguments
+
+
+def script_arguments():
+    return sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+
+
+def load_package():
+    """The add-on package this script belongs to (its own directory), without registering it."""
+    here = Path(__file__).resolve().parent
+    loaded = sys.modules.get(PACKAGE)
+    if loaded is not None and Path(loaded.__file__).resolve().parent == here:
+        return loaded
+    if not list(here.glob("graphcvt*.so")):
+        build = Path(os.environ.get("GRAPHCVT_BUILD_DIR", here.parent / "build")) / "python"
+        if build.is_dir():  # a source checkout: the module is in the build tree
+            sys.path.insert(0, str(build))
+    name = PACKAGE if loaded is None else PACKAGE + "_batch"  # another copy is enabled: do not replace it
+    spec = importlib.util.spec_from_file_location(name, here / "__init__.py", submodule_search_locations=[str(here)])
+    package = importlib.util.module_from_spec(spec)
+    sys.modules[name] = package
+    spec.loader.exec_module(package)
+    return package
+
+
+def meshes_of(scene, armature):
+    """The meshes an armature already deforms (Armature modifier) or parents."""
+    return [obj for obj in scene.objects if obj.type == 'MESH' and (
+        obj.parent == armature or
+        any(modifier.type == 'ARMATURE' and modifier.object == armature for modifier in obj.modifiers))]
+
+
+def scene_object(scene, name, kind):
+    obj = scene.objects.get(name)
+    if obj is None:
+        raise ArgumentError(f"no object '{name}' in scene '{scene.name}'")
+    if obj.type != kind:
+        raise ArgumentError(f"'{name}' is not {'an armature' if kind == 'ARMATURE' else 'a mesh'}")
+    return obj
+
+
+def jobs(scene, arguments):
+    """[(armature, meshes)] to fit, checked against the scene before any fit starts."""
+    if arguments.all:
+        found = [(obj, meshes_of(scene, obj)) for obj in scene.objects if obj.type == 'ARMATURE']
+        found = [(armature, meshes) for armature, meshes in found if meshes]
+        if not found:
+            raise ArgumentError(f"no armature in scene '{scene.name}' deforms or parents a mesh")
+        return found
+    armature = scene_object(scene, arguments.armature, 'ARMATURE')
+    meshes = [scene_object(scene, name, 'MESH') for name in arguments.mesh] or meshes_of(scene, armature)
+    if not meshes:
+        raise ArgumentError(f"armature '{armature.name}' deforms or parents no mesh: name meshes with --mesh")
+    return [(armature, meshes)]
+
+
+def main(argv):
+    import bpy
+
+    arguments = parse_arguments(argv)
+    package = load_package()
+    pipeline = import_module(".blender.pipeline", package.__name__)
+    options_module = import_module(".core.options", package.__name__)
+    options = options_module.FitOptions(
+        gamma=arguments.gamma, keep_shape=arguments.keep_shape, sampling=arguments.sampling,
+        bones=arguments.bones.upper(), write_groups=not arguments.no_groups, group_prefix=arguments.group_prefix, bind=not arguments.no_bind,
+        keep_other_groups=not arguments.drop_other_groups)
+    context = bpy.context
+    source = bpy.data.filepath
+    entries = []
+    for armature, meshes in jobs(context.scene, arguments):
+        try:
+            entry, line = pipeline.fit(context, armature, meshes, options)
+        except Exception as error:
+            raise RuntimeError(f"armature '{armature.name}': {pipeline.describe_error(error)}") from error
+        print(f"batch.py: {armature.name}: {line}")
+        entries.append(entry)
+    if arguments.output is not None:
+        arguments.output.parent.mkdir(parents=True, exist_ok=True)
+        bpy.ops.wm.save_as_mainfile(filepath=str(arguments.output.resolve()), check_existing=False)
+    if arguments.report is not None:
+        arguments.report.parent.mkdir(parents=True, exist_ok=True)
+        report = {"file": source, "blender": bpy.app.version_string,
+                  "addon_version": ".".join(map(str, package.bl_info["version"])),
+                  "options": asdict(options), "output": str(arguments.output) if arguments.output else None,
+                  "armatures": entries}
+        arguments.report.write_text(json.dumps(report, indent=2) + "\n")
+
+
+def run():
+    try:
+        main(script_arguments())
+    except ArgumentError as error:
+        print(f"batch.py: error: {error}", file=sys.stderr)
+        sys.exit(2)
+    except Exception as error:
+        print(f"batch.py: error: {' '.join(str(error).split())}", file=sys.stderr)
+        sys.exit(1)
+    sys.exit(0)
+
+
+if __name__ == "__main__":
+    run()

@@ -1,0 +1,120 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""One fit, in three steps that the operator (modal or not) and batch.py share:
+prepare (read and check everything, change nothing), the engine run (core.fit_job), finish (check the result,
+compute what to write, then write it; on any failure put back what was written)."""
+
+from dataclasses import dataclass
+
+from .. import engine
+from ..core.bones import ArmatureBones
+from ..core.errors import FitError
+from ..core.fit_job import FitJob
+from ..core.groups import group_members
+from ..core.options import FitOptions
+from ..core.soup import Soup, build_soup
+from ..core.summary import report_entry, summary_line
+from .modes import ModeGuard
+from .scene_read import check_editable, read_bones, read_meshes
+from .scene_write import bind, write_rest_pose, write_vertex_groups
+from .snapshot import Snapshot
+
+
+@dataclass
+class PreparedFit:
+    armature: object
+    meshes: list
+    options: FitOptions
+    bones: ArmatureBones
+    engine_bones: list
+    soup: Soup
+
+    def job(self):
+        arguments = {"V": self.soup.V, "T": self.soup.T, "bones": self.engine_bones,
+                     **self.options.engine_arguments()}
+        return FitJob(engine.fit_bones, arguments)
+
+
+def prepare(context, armature, meshes, options):
+    """@throws FitError naming the problem; the scene is unchanged"""
+    check_editable(armature, meshes)
+    bones = read_bones(armature)
+    engine_bones = bones.engine_bones(options.bones)
+    soup = build_soup(read_meshes(context, armature, meshes))
+    engine.load()
+    return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
+                       engine_bones=engine_bones, soup=soup)
+
+
+def engine_result(job):
+    """The finished job's result; its error in the user's words: the engine's ValueError is about the input,
+    its RuntimeError about itself."""
+    error = job.error
+    if error is None:
+        return job.result
+    if isinstance(error, ValueError):
+        raise FitError(f"cannot fit: {error}") from error
+    if isinstance(error, RuntimeError):
+        raise FitError(f"the fitting engine failed: {error}") from error
+    raise error
+
+
+def describe_error(error):
+    return str(error) if isinstance(error, FitError) else f"{type(error).__name__}: {error}"
+
+
+def apply(context, prepared, result):
+    """Write a finished fit into the scene.
+
+    @return the report entry (core.summary.report_entry)
+    @throws FitError for an unusable result, found before anything is written, or for an error while writing,
+            after what was written has been put back"""
+    try:
+        check_editable(prepared.armature, prepared.meshes)
+    except ReferenceError:
+        raise FitError("an object of the fit was deleted while it ran") from None
+    options = prepared.options
+    heads, tails = prepared.bones.local_ends(result["bones"])
+    members = None
+    if options.write_groups:
+        members = [group_members(labels, result["bone_names"], options.group_prefix)
+                   for labels in prepared.soup.labels_of(result["vertex_labels"])]
+    snapshot = Snapshot(prepared.armature, prepared.meshes)
+    try:
+        write_rest_pose(context, prepared.armature, prepared.bones.names, heads, tails,
+                        record=snapshot.record_bones)
+        if members is not None:
+            for obj, obj_members in zip(prepared.meshes, members):
+                write_vertex_groups(obj, obj_members, options.keep_other_groups)
+        if options.bind:
+            for obj in prepared.meshes:
+                bind(obj, prepared.armature)
+    except Exception as error:
+        snapshot.restore(context)
+        raise FitError(f"writing the fit failed, the scene was put back: {describe_error(error)}") from error
+    return report_entry(result, prepared.armature.name, [obj.name for obj in prepared.meshes],
+                        len(prepared.soup.V), len(prepared.soup.T))
+
+
+def finish(context, prepared, job):
+    """Write what a finished (not cancelled) job found.
+
+    @return (report entry, status line)
+    @throws FitError; the scene is then as it was"""
+    result = engine_result(job)
+    entry = apply(context, prepared, result)
+    return entry, summary_line(result, len(prepared.meshes))
+
+
+def fit(context, armature, meshes, options):
+    """The whole fit in the calling thread (scripts, batch.py, the operator's execute).
+
+    @return (report entry, status line)
+    @throws FitError; the scene is then as it was"""
+    guard = ModeGuard(context)
+    try:
+        prepared = prepare(context, armature, meshes, options)
+        job = prepared.job()
+        job.run()
+        return finish(context, prepared, job)
+    finally:
+        guard.restore(context)

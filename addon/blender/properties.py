@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The fit options as Blender properties, defined once for the operator and the panel's scene settings."""
+
+import bpy
+from bpy.props import BoolProperty, EnumProperty, FloatProperty, StringProperty
+
+from ..core.options import FitOptions
+
+_defaults = FitOptions()
+
+
+def fit_properties():
+    """Annotations for a class that holds the options of core.options.FitOptions (same names)."""
+    return {
+        "gamma": FloatProperty(
+            name="Gamma", default=_defaults.gamma, min=0.0, soft_max=0.2, step=0.1, precision=3,
+            description="Weight of the regularisation that keeps each joint near the mean of its neighbours"),
+        "keep_shape": BoolProperty(
+            name="Keep Rig Shape", default=_defaults.keep_shape,
+            description="Regularise towards the armature's own angles at its joints instead of straightening "
+                        "its chains"),
+        "sampling": FloatProperty(
+            name="Sampling", default=_defaults.sampling, min=0.001, max=0.5, step=0.1, precision=3,
+            description="Distance between samples along the bones, as a fraction of the meshes' bounding box "
+                        "diagonal"),
+        "bones": EnumProperty(
+            name="Bones", default=_defaults.bones,
+            items=(("DEFORM", "Deform Bones", "Fit every deform bone"),
+                   ("SELECTED", "Selected Bones",
+                    "Fit the selected deform bones; the others follow their nearest fitted parent"))),
+        "write_groups": BoolProperty(
+            name="Vertex Groups", default=_defaults.write_groups,
+            description="Give each fitted bone a vertex group of the vertices in its cells, weight 1.0"),
+        "group_prefix": StringProperty(
+            name="Group Prefix", default=_defaults.group_prefix,
+            description='Put this before each group name, e.g. "DEF-" for a Rigify metarig that will be '
+                        "generated"),
+        "bind": BoolProperty(
+            name="Bind", default=_defaults.bind,
+            description="Add an Armature modifier and parent the meshes to the armature"),
+        "keep_other_groups": BoolProperty(
+            name="Keep Other Groups", default=_defaults.keep_other_groups,
+            description="Keep vertex groups whose names are not fitted bones"),
+    }
+
+
+class CVTFitSettings(bpy.types.PropertyGroup):
+    """The panel's options, kept with the scene."""
+    __annotations__ = fit_properties()
+
+
+_GROUP_OPTIONS = {"group_prefix", "keep_other_groups"}  # only mean something when groups are written
+
+
+def draw_options(layout, owner):
+    layout.use_property_split = True
+    layout.use_property_decorate = False
+    for name in FitOptions.names():
+        row = layout.row()
+        row.prop(owner, name)
+        row.enabled = owner.write_groups or name not in _GROUP_OPTIONS

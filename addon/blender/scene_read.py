@@ -1,0 +1,115 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Reading what the fit needs from the scene: which objects, the armature's rest pose, and the meshes after their
+modifiers, in world space, with the armature in its rest pose. Nothing here changes the scene for longer than
+one read."""
+
+from contextlib import contextmanager
+
+import numpy as np
+
+from ..core.bones import ArmatureBones
+from ..core.errors import FitError
+from ..core.soup import MeshPart
+
+
+def pick_armature(context):
+    """The active object if it is a selected armature, else the one selected armature."""
+    active = context.view_layer.objects.active
+    if active is not None and active.type == 'ARMATURE' and active.select_get():
+        return active
+    armatures = [obj for obj in context.selected_objects if obj.type == 'ARMATURE']
+    if not armatures:
+        raise FitError("no armature selected: select the armature to fit and the character's meshes")
+    if len(armatures) > 1:
+        raise FitError(f"{len(armatures)} armatures are selected: make the one to fit active")
+    return armatures[0]
+
+
+def pick_meshes(context):
+    """The selected meshes (none selected is refused by core.soup.build_soup)."""
+    return [obj for obj in context.selected_objects if obj.type == 'MESH']
+
+
+def check_editable(armature, meshes):
+    """Everything the fit will write must be writable, checked before anything is computed."""
+    if armature.type != 'ARMATURE':
+        raise FitError(f"'{armature.name}' is not an armature")
+    if armature.library is not None or armature.data.library is not None:
+        raise FitError(f"armature '{armature.name}' is linked from a library and cannot be edited")
+    if not armature.visible_get():
+        raise FitError(f"armature '{armature.name}' is hidden: its bones can only be edited when it is visible")
+    for obj in meshes:
+        if obj.type != 'MESH':
+            raise FitError(f"'{obj.name}' is not a mesh")
+        if obj.library is not None or obj.data.library is not None:
+            raise FitError(f"mesh '{obj.name}' is linked from a library and cannot be given vertex groups")
+
+
+def read_bones(armature):
+    """The rest pose (Bone.head_local/tail_local are rest positions in armature space)."""
+    bones = armature.data.bones
+    count = len(bones)
+    heads = np.empty(count * 3, dtype=np.float64)
+    tails = np.empty(count * 3, dtype=np.float64)
+    bones.foreach_get("head_local", heads)
+    bones.foreach_get("tail_local", tails)
+    return ArmatureBones(
+        names=[bone.name for bone in bones],
+        parents=[bone.parent.name if bone.parent else None for bone in bones],
+        heads=heads.reshape(-1, 3), tails=tails.reshape(-1, 3),
+        connected=[bone.use_connect for bone in bones],
+        deform=[bone.use_deform for bone in bones],
+        selected=[bone_selected(armature, bone) for bone in bones],
+        matrix=np.array(armature.matrix_world, dtype=np.float64))
+
+
+def bone_selected(armature, bone):
+    # Blender 5 keeps the selection on pose bones; before it, on bones.
+    pose_bone = armature.pose.bones.get(bone.name) if armature.pose else None
+    if pose_bone is not None and hasattr(pose_bone, "select"):
+        return pose_bone.select
+    return bone.select
+
+
+@contextmanager
+def rest_pose(context, armature):
+    """The evaluated depsgraph with the armature in its rest pose; the pose setting is restored afterwards."""
+    data = armature.data
+    before = data.pose_position
+    if before != 'REST':
+        data.pose_position = 'REST'
+    try:
+        yield context.evaluated_depsgraph_get()
+    finally:
+        if data.pose_position != before:
+            data.pose_position = before
+            context.view_layer.update()
+
+
+def read_mesh(depsgraph, obj):
+    """One object's mesh after its modifiers, as a MeshPart (object space, plus its world matrix)."""
+    evaluated = obj.evaluated_get(depsgraph)
+    mesh = evaluated.to_mesh()
+    try:
+        if hasattr(mesh, "calc_loop_triangles"):  # computed on demand from Blender 4.0 on
+            mesh.calc_loop_triangles()
+        vertices = np.empty(len(mesh.vertices) * 3, dtype=np.float64)
+        mesh.vertices.foreach_get("co", vertices)
+        triangles = np.empty(len(mesh.loop_triangles) * 3, dtype=np.int32)
+        mesh.loop_triangles.foreach_get("vertices", triangles)
+        matrix = np.array(evaluated.matrix_world, dtype=np.float64)
+    finally:
+        evaluated.to_mesh_clear()
+    own = None
+    if len(vertices) != 3 * len(obj.data.vertices):
+        # A modifier changed the vertex count: label the object's own vertices where they are without modifiers.
+        own = np.empty(len(obj.data.vertices) * 3, dtype=np.float64)
+        obj.data.vertices.foreach_get("co", own)
+        own = own.reshape(-1, 3)
+    return MeshPart(name=obj.name, vertices=vertices.reshape(-1, 3), triangles=triangles.reshape(-1, 3),
+                    matrix=matrix, own_vertices=own)
+
+
+def read_meshes(context, armature, meshes):
+    with rest_pose(context, armature) as depsgraph:
+        return [read_mesh(depsgraph, obj) for obj in meshes]

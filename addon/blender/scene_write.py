@@ -1,0 +1,67 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Writing a fit into the scene: the armature's new rest pose, vertex groups, the Armature modifier and the
+parent. Everything written here was computed and checked before (pipeline.apply)."""
+
+from .modes import editing
+
+
+def write_rest_pose(context, armature, names, heads, tails, record=None):
+    """Set each edit bone's head and tail (armature space) and turn its roll so that its Z axis stays as close
+    as possible to the old one. Names, parents, connection flags, constraints, custom properties, collections
+    and Rigify settings are not touched.
+
+    @param record called with [(name, head, tail, roll)] of the bones as they were, before any is changed"""
+    with editing(context, armature) as edit_bones:
+        bones = [edit_bones[name] for name in names]
+        if record is not None:
+            record([(bone.name, bone.head.copy(), bone.tail.copy(), bone.roll) for bone in bones])
+        z_axes = [bone.z_axis.copy() for bone in bones]
+        # Setting a connected bone's head also sets its parent's tail (and the other way round); the engine
+        # gives both the same joint, so the order does not matter. Rolls last, once every end is final.
+        for bone, head, tail in zip(bones, heads, tails):
+            bone.head = [float(c) for c in head]
+            bone.tail = [float(c) for c in tail]
+        for bone, z_axis in zip(bones, z_axes):
+            bone.align_roll(z_axis)
+
+
+def write_vertex_groups(obj, members, keep_other_groups):
+    """@param members [(group name, vertex indices)]: each vertex in exactly one group, weight 1.0.
+    Groups of those names are emptied and refilled (their index and lock stay), groups of other names are kept
+    or removed."""
+    names = {name for name, _ in members}
+    groups = obj.vertex_groups
+    if not keep_other_groups:
+        for group in [group for group in groups if group.name not in names]:
+            groups.remove(group)
+    everyone = list(range(len(obj.data.vertices)))
+    for name, indices in members:
+        group = groups.get(name)
+        if group is None:
+            group = groups.new(name=name)
+        else:
+            group.remove(everyone)
+        if len(indices):
+            group.add(indices.tolist(), 1.0, 'REPLACE')
+
+
+def follows_armature(obj, armature):
+    """Parented with 'ARMATURE' (the old way to deform) or to one of its bones: already follows the rig."""
+    return obj.parent == armature and obj.parent_type in {'ARMATURE', 'BONE'}
+
+
+def bind(obj, armature):
+    """An Armature modifier on the armature (unless one is there), and the armature as parent, keeping the
+    object where it is in the world."""
+    if follows_armature(obj, armature):
+        return
+    if not any(modifier.type == 'ARMATURE' and modifier.object == armature for modifier in obj.modifiers):
+        # modifiers.new puts a deform modifier before the generative ones, as the Add Modifier menu does.
+        modifier = obj.modifiers.new(name=armature.name, type='ARMATURE')
+        modifier.object = armature
+    if obj.parent != armature:
+        world = obj.matrix_world.copy()
+        obj.parent = armature
+        obj.parent_type = 'OBJECT'
+        obj.matrix_parent_inverse = armature.matrix_world.inverted()
+        obj.matrix_world = world

@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The sidebar panel (tab "CVT Fit") and the Object menu entry."""
+
+import bpy
+
+from ..core.errors import FitError
+from ..core.options import FitOptions
+from .operator import OBJECT_OT_cvt_fit_armature
+from .properties import draw_options
+from .scene_read import pick_armature
+
+
+class VIEW3D_PT_cvt_fit(bpy.types.Panel):
+    bl_space_type = 'VIEW_3D'
+    bl_region_type = 'UI'
+    bl_category = "CVT Fit"
+    bl_label = "CVT Armature Fit"
+
+    def draw(self, context):
+        layout = self.layout
+        settings = context.scene.cvt_fit
+        draw_options(layout.column(), settings)
+        meshes = [obj for obj in context.selected_objects if obj.type == 'MESH']
+        try:
+            armature = pick_armature(context).name
+        except FitError:
+            armature = "no armature"
+        layout.label(text=f"{armature}, {len(meshes)} mesh{'es' if len(meshes) != 1 else ''}",
+                     icon='ARMATURE_DATA')
+        operator = layout.operator(OBJECT_OT_cvt_fit_armature.bl_idname, icon='BONE_DATA')
+        for name in FitOptions.names():
+            setattr(operator, name, getattr(settings, name))
+
+
+def draw_menu_entry(self, context):
+    self.layout.separator()
+    self.layout.operator(OBJECT_OT_cvt_fit_armature.bl_idname, icon='BONE_DATA')

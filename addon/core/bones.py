@@ -1,0 +1,75 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""An armature's bones as the engine's bone list (DESIGN.md "Armature to graph"), and the engine's new bone ends
+back in armature space, checked before anything is written."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import FitError
+from .transforms import transform_points
+
+# Blender removes bones shorter than this when it leaves edit mode (armature_from_edit), in armature units.
+MIN_BONE_LENGTH = 1e-6
+
+
+@dataclass
+class ArmatureBones:
+    """The rest pose of an armature, bones in the armature's order.
+
+    heads, tails: #B by 3 in armature space; matrix: armature object to world."""
+
+    names: list
+    parents: list          # parent's name or None
+    heads: np.ndarray
+    tails: np.ndarray
+    connected: list
+    deform: list
+    selected: list
+    matrix: np.ndarray
+
+    def fit_flags(self, which):
+        """Which bones the user asks to fit: every bone ('DEFORM') or the selected ones ('SELECTED'). The engine
+        fits a bone only if it is also a deform bone of non-zero length."""
+        if which == "DEFORM":
+            return [True] * len(self.names)
+        if which == "SELECTED":
+            return list(self.selected)
+        raise FitError(f"unknown bone choice '{which}'")
+
+    def engine_bones(self, which):
+        """The bone list of graphcvt.fit_bones, heads and tails in world space.
+
+        @throws FitError when no bone would be fitted"""
+        fit = self.fit_flags(which)
+        if not any(f and d for f, d in zip(fit, self.deform)):
+            if which == "SELECTED":
+                raise FitError("no bones to fit: select deform bones of the armature (or fit all deform bones)")
+            raise FitError("no bones to fit: the armature has no deform bones")
+        heads = transform_points(self.matrix, self.heads)
+        tails = transform_points(self.matrix, self.tails)
+        return [{"name": name, "parent": parent, "head": [float(c) for c in head],
+                 "tail": [float(c) for c in tail], "connected": bool(connected), "deform": bool(deform),
+                 "fit": bool(f)}
+                for name, parent, head, tail, connected, deform, f
+                in zip(self.names, self.parents, heads, tails, self.connected, self.deform, fit)]
+
+    def local_ends(self, fitted):
+        """New heads and tails in armature space from the engine's {name: (head, tail)} in world space.
+
+        @throws FitError for a missing bone, a non-finite end, or a bone Blender would delete as too short"""
+        missing = [name for name in self.names if name not in fitted]
+        if missing:
+            raise FitError(f"the engine returned no position for bone '{missing[0]}'")
+        world = np.array([[fitted[name][0], fitted[name][1]] for name in self.names], dtype=np.float64)
+        if not np.isfinite(world).all():
+            bad = self.names[int(np.argwhere(~np.isfinite(world))[0][0])]
+            raise FitError(f"the engine returned a non-finite position for bone '{bad}'")
+        inverse = np.linalg.inv(np.asarray(self.matrix, dtype=np.float64))
+        heads = transform_points(inverse, world[:, 0])
+        tails = transform_points(inverse, world[:, 1])
+        lengths = np.linalg.norm(tails - heads, axis=1)
+        if (lengths < MIN_BONE_LENGTH).any():
+            short = self.names[int(np.argmin(lengths))]
+            raise FitError(f"the fit shrank bone '{short}' to zero length")
+        return heads, tails

@@ -1,0 +1,35 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The user's choices for one fit, with their defaults (the operator, the panel and batch.py share them)."""
+
+from dataclasses import dataclass, fields
+
+BONE_CHOICES = ("DEFORM", "SELECTED")
+MAX_ROUNDS = 8            # re-sampling rounds (paper 4.1), fit_bones' default
+MAX_ITERATIONS = 200      # L-BFGS iterations per round, fit_bones' default
+
+
+@dataclass
+class FitOptions:
+    gamma: float = 0.02            # regularisation weight (paper Eq. 6)
+    keep_shape: bool = False       # regularise towards the rig's own joint angles (keep_rest_shape, docs/math.md)
+    sampling: float = 0.02         # sampling interval h as a fraction of the bbox diagonal (paper 4.1)
+    bones: str = "DEFORM"          # DEFORM: every deform bone; SELECTED: the selected deform bones
+    write_groups: bool = True      # one vertex group per fitted bone, weight 1.0
+    group_prefix: str = ""         # "DEF-" for a Rigify metarig that will be generated
+    bind: bool = True              # Armature modifier + parent
+    keep_other_groups: bool = True  # groups whose names are not fitted bones' stay
+
+    @classmethod
+    def names(cls):
+        return tuple(field.name for field in fields(cls))
+
+    @classmethod
+    def from_object(cls, owner):
+        """Read the options from anything with attributes of the same names (an operator, a PropertyGroup)."""
+        return cls(**{name: getattr(owner, name) for name in cls.names()})
+
+    def engine_arguments(self):
+        """Keyword arguments of graphcvt.fit_bones that these options set."""
+        return {"gamma": float(self.gamma), "keep_rest_shape": bool(self.keep_shape),
+                "h": None, "h_fraction": float(self.sampling),
+                "max_rounds": MAX_ROUNDS, "max_iterations": MAX_ITERATIONS}

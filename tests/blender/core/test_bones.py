@@ -1,0 +1,65 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+
+import numpy as np
+import pytest
+
+from addon_source import module
+
+bones_module = module("core.bones")
+errors = module("core.errors")
+
+
+def armature(matrix=None, deform=(True, True, False), selected=(False, True, False)):
+    """root -> arm (connected) -> ik (not deform), armature space."""
+    return bones_module.ArmatureBones(
+        names=["root", "arm", "ik"], parents=[None, "root", "arm"],
+        heads=np.array([[0, 0, 0], [0, 0, 1], [0, 0, 2]], dtype=np.float64),
+        tails=np.array([[0, 0, 1], [0, 0, 2], [0, 1, 2]], dtype=np.float64),
+        connected=[False, True, False], deform=list(deform), selected=list(selected),
+        matrix=np.eye(4) if matrix is None else matrix)
+
+
+def scale_and_move():
+    m = np.diag([2.0, 2.0, 2.0, 1.0])
+    m[:3, 3] = (1, 2, 3)
+    return m
+
+
+def test_engine_bones_are_in_world_space_with_the_users_choice():
+    bones = armature(scale_and_move()).engine_bones("SELECTED")
+    assert [b["name"] for b in bones] == ["root", "arm", "ik"]
+    assert [b["parent"] for b in bones] == [None, "root", "arm"]
+    assert bones[1]["head"] == [1.0, 2.0, 5.0] and bones[1]["tail"] == [1.0, 2.0, 7.0]
+    assert [b["fit"] for b in bones] == [False, True, False]
+    assert [b["deform"] for b in bones] == [True, True, False]
+    assert [b["connected"] for b in bones] == [False, True, False]
+    assert all(isinstance(c, float) for b in bones for c in b["head"] + b["tail"])
+    assert all(b["fit"] for b in armature().engine_bones("DEFORM"))
+
+
+def test_no_bone_to_fit_is_refused_before_the_engine_runs():
+    with pytest.raises(errors.FitError, match="the armature has no deform bones"):
+        armature(deform=(False, False, False)).engine_bones("DEFORM")
+    with pytest.raises(errors.FitError, match="select deform bones"):
+        armature(selected=(False, False, True)).engine_bones("SELECTED")
+
+
+def test_local_ends_undo_the_armature_matrix():
+    bones = armature(scale_and_move())
+    world = {b["name"]: (np.array(b["head"]), np.array(b["tail"])) for b in bones.engine_bones("DEFORM")}
+    heads, tails = bones.local_ends(world)
+    np.testing.assert_allclose(heads, bones.heads, atol=1e-12)
+    np.testing.assert_allclose(tails, bones.tails, atol=1e-12)
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda w: w.pop("ik"), "no position for bone 'ik'"),
+    (lambda w: w.update(arm=(np.array([0, 0, np.nan]), np.zeros(3))), "non-finite position for bone 'arm'"),
+    (lambda w: w.update(root=(np.ones(3), np.ones(3))), "shrank bone 'root' to zero length"),
+])
+def test_unusable_engine_results_are_refused(change, message):
+    bones = armature()
+    world = {name: (bones.heads[i], bones.tails[i]) for i, name in enumerate(bones.names)}
+    change(world)
+    with pytest.raises(errors.FitError, match=message):
+        bones.local_ends(world)

@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+import json
+import types
+
+import numpy as np
+
+from addon_source import module
+
+options = module("core.options")
+summary = module("core.summary")
+
+
+def test_options_read_from_any_object_with_the_same_attribute_names():
+    owner = types.SimpleNamespace(gamma=0.5, keep_shape=True, sampling=0.01, bones="SELECTED", write_groups=False,
+                                  group_prefix="DEF-", bind=False, keep_other_groups=False, unrelated=1)
+    read = options.FitOptions.from_object(owner)
+    assert read == options.FitOptions(0.5, True, 0.01, "SELECTED", False, "DEF-", False, False)
+    arguments = read.engine_arguments()
+    assert arguments["gamma"] == 0.5 and arguments["keep_rest_shape"] is True
+    assert arguments["h_fraction"] == 0.01 and arguments["h"] is None
+
+
+RESULT = {"bone_names": ["a", "b"], "samples": np.zeros((37, 3)), "iterations": 12, "evaluations": 14,
+          "rounds": 2, "energy": 0.0123456, "seconds": 1.5, "volume": 2.0, "flipped": False,
+          "warnings": ["w"], "vertex_labels": np.zeros(3, dtype=np.int32)}
+
+
+def test_status_line_names_bones_samples_iterations_energy_seconds():
+    assert summary.summary_line(RESULT, 1) == \
+        "Fitted 2 bones into 1 mesh: 37 samples, 12 iterations, energy 0.01235, 1.50 s"
+    assert "into 3 meshes" in summary.summary_line(RESULT, 3)
+
+
+def test_report_entry_is_plain_json():
+    entry = summary.report_entry(RESULT, "Armature", ["Body", "Eyes"], 100, 196)
+    assert json.loads(json.dumps(entry)) == entry
+    assert entry["bones_fitted"] == 2 and entry["samples"] == 37 and entry["meshes"] == ["Body", "Eyes"]

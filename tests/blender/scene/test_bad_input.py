@@ -1,0 +1,107 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Every bad input reports an error that names the problem and leaves the scene as it was; so does a failure
+while writing (the operator's own restore path) and a cancelled fit."""
+
+import bpy
+import pytest
+
+import blender_scene as bs
+
+
+@pytest.fixture
+def chick(empty_scene):
+    """Chick's armature and mesh, both selected, the armature active."""
+    armature, meshes = bs.import_fbx(bs.character("Chick"))
+    bs.select(meshes + [armature], armature)
+    return armature, meshes
+
+
+def fails_unchanged(armature, meshes, message, **options):
+    before = bs.scene_state(armature, meshes)
+    with pytest.raises(RuntimeError, match=message):  # bpy.ops turns an ERROR report into RuntimeError
+        bpy.ops.object.cvt_fit_armature(**options)
+    bs.assert_same_state(bs.scene_state(armature, meshes), before)
+
+
+def test_no_armature(chick):
+    armature, meshes = chick
+    bs.select(meshes, meshes[0])
+    fails_unchanged(armature, meshes, "no armature selected")
+
+
+def test_no_mesh(chick):
+    armature, meshes = chick
+    bs.select([armature], armature)
+    fails_unchanged(armature, meshes, "no mesh selected")
+
+
+def test_a_mesh_without_faces(chick):
+    armature, meshes = chick
+    data = bpy.data.meshes.new("Points")
+    data.from_pydata([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1), (1, 2)], [])
+    points = bpy.data.objects.new("Points", data)
+    bpy.context.scene.collection.objects.link(points)
+    bs.select(meshes + [points, armature], armature)
+    fails_unchanged(armature, meshes + [points], "mesh 'Points' has no faces")
+
+
+def test_no_deform_bones(chick):
+    armature, meshes = chick
+    for bone in armature.data.bones:
+        bone.use_deform = False
+    fails_unchanged(armature, meshes, "no bones to fit")
+
+
+def test_no_selected_bones(chick):
+    armature, meshes = chick
+    for bone in armature.data.bones:
+        bone.select = False
+    fails_unchanged(armature, meshes, "no bones to fit", bones='SELECTED')
+
+
+def test_a_mesh_that_encloses_no_volume(chick):
+    armature, _ = chick
+    bpy.ops.mesh.primitive_plane_add(size=4)
+    plane = bpy.context.active_object
+    bs.select([plane, armature], armature)
+    fails_unchanged(armature, [plane], "cannot fit: .*volume")
+
+
+def test_an_engine_failure(chick, addon, monkeypatch):
+    armature, meshes = chick
+
+    def failing(**_):
+        raise RuntimeError("out of cells")
+    monkeypatch.setattr(addon.engine, "fit_bones", failing)
+    fails_unchanged(armature, meshes, "the fitting engine failed: out of cells")
+
+
+@pytest.mark.parametrize("step", ["write_rest_pose", "write_vertex_groups", "bind"])
+def test_a_failure_while_writing_puts_everything_back(chick, addon, monkeypatch, step):
+    """Whatever was written before the failing step (bones, groups of earlier objects, modifiers) comes back."""
+    armature, meshes = chick
+    for obj in meshes:  # bind must have something to undo
+        obj.modifiers.clear()
+        obj.parent = None
+    bpy.context.view_layer.update()
+    pipeline = addon.blender.pipeline
+    real = getattr(pipeline, step)
+
+    def write_then_fail(*arguments, **keywords):
+        real(*arguments, **keywords)
+        raise RuntimeError(f"{step} broke")
+    monkeypatch.setattr(pipeline, step, write_then_fail)
+    fails_unchanged(armature, meshes, f"writing the fit failed, the scene was put back: RuntimeError: {step} broke")
+
+
+def test_a_cancelled_fit_writes_nothing(chick, addon):
+    armature, meshes = chick
+    before = bs.scene_state(armature, meshes)
+    options = addon.core.options.FitOptions()
+    prepared = addon.blender.pipeline.prepare(bpy.context, armature, meshes, options)
+    job = prepared.job()
+    job.start()
+    job.cancel()
+    assert job.wait(60)
+    assert job.error is None and job.cancelled and job.result["cancelled"]
+    bs.assert_same_state(bs.scene_state(armature, meshes), before)

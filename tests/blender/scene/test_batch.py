@@ -1,0 +1,100 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""addon/batch.py in a separate headless Blender, on a saved .blend."""
+
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import bpy
+import numpy as np
+import pytest
+
+import blender_scene as bs
+
+SOURCE_BATCH = bs.REPO / "addon" / "batch.py"
+
+
+def run_batch(script, blend, *arguments):
+    environment = dict(os.environ, GRAPHCVT_BUILD_DIR=str(bs.build_dir()))
+    return subprocess.run([bpy.app.binary_path, "--background", "--factory-startup", str(blend),
+                           "--python", str(script), "--", *map(str, arguments)],
+                          capture_output=True, text=True, env=environment, timeout=600)
+
+
+def our_errors(completed):
+    return [line for line in completed.stderr.splitlines() if line.startswith("batch.py: error:")]
+
+
+@pytest.fixture(scope="module")
+def chick_file(tmp_path_factory):
+    """A saved .blend with Chick's rig displaced: @return (path, world bone ends as saved)"""
+    bpy.ops.wm.read_homefile(use_empty=True)
+    armature, _, _, _ = bs.displaced_character(bs.character("Chick"))
+    ends = bs.world_ends(armature)
+    path = tmp_path_factory.mktemp("batch") / "chick.blend"
+    bpy.ops.wm.save_as_mainfile(filepath=str(path), check_existing=False)
+    bpy.ops.wm.read_homefile(use_empty=True)
+    return path, ends
+
+
+def test_batch_fits_a_saved_file_and_writes_a_report(chick_file, tmp_path):
+    blend, saved = chick_file
+    output, report = tmp_path / "out" / "fitted.blend", tmp_path / "report.json"
+    completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", "--gamma", "0.03",
+                          "--output", output, "--report", report)
+    assert completed.returncode == 0, completed.stderr
+    entry, = json.loads(report.read_text())["armatures"]
+    assert entry["armature"] == "Armature" and entry["meshes"] == ["Icosphere"]
+    assert entry["bones_fitted"] > 0 and entry["samples"] > 0 and entry["iterations"] > 0
+    assert np.isfinite(entry["energy"]) and entry["seconds"] > 0
+
+    bpy.ops.wm.open_mainfile(filepath=str(output))
+    armature, mesh = bpy.data.objects["Armature"], bpy.data.objects["Icosphere"]
+    fitted = bs.world_ends(armature, entry["fitted_bones"])
+    assert max(np.linalg.norm(fitted[name][0] - saved[name][0]) for name in fitted) > 1e-3
+    weights = bs.group_memberships(mesh)
+    fitted_groups = np.array([group.name in entry["fitted_bones"] for group in mesh.vertex_groups])
+    assert ((weights[:, fitted_groups] > 0).sum(axis=1) == 1).all()
+    bpy.ops.wm.read_homefile(use_empty=True)
+
+
+def test_batch_all_from_the_installed_addon(chick_file, tmp_path, addon):
+    blend, _ = chick_file
+    report = tmp_path / "report.json"
+    completed = run_batch(Path(addon.__file__).parent / "batch.py", blend, "--all", "--report", report)
+    assert completed.returncode == 0, completed.stderr
+    assert [e["armature"] for e in json.loads(report.read_text())["armatures"]] == ["Armature"]
+
+
+@pytest.mark.parametrize("arguments, message", [
+    ([], "one of the arguments --armature --all is required"),
+    (["--armature", "Nope"], "no object 'Nope'"),
+    (["--armature", "Icosphere"], "'Icosphere' is not an armature"),
+    (["--armature", "Armature", "--mesh", "Armature"], "'Armature' is not a mesh"),
+    (["--armature", "Armature", "--gamma", "-1"], "--gamma must be >= 0"),
+    (["--armature", "Armature", "--bogus"], "unrecognized arguments: --bogus"),
+])
+def test_a_bad_argument_exits_non_zero_with_one_line(chick_file, tmp_path, arguments, message):
+    blend, _ = chick_file
+    completed = run_batch(SOURCE_BATCH, blend, *arguments, "--output", tmp_path / "never.blend")
+    assert completed.returncode == 2
+    error, = our_errors(completed)
+    assert message in error
+    assert not (tmp_path / "never.blend").exists()
+
+
+def test_a_failed_fit_exits_non_zero_and_saves_nothing(tmp_path):
+    bpy.ops.wm.read_homefile(use_empty=True)
+    bpy.ops.mesh.primitive_plane_add()
+    plane = bpy.context.active_object
+    bpy.ops.object.armature_add()
+    plane.parent = bpy.context.active_object
+    blend = tmp_path / "plane.blend"
+    bpy.ops.wm.save_as_mainfile(filepath=str(blend), check_existing=False)
+    bpy.ops.wm.read_homefile(use_empty=True)
+    completed = run_batch(SOURCE_BATCH, blend, "--all", "--output", tmp_path / "never.blend")
+    assert completed.returncode == 1
+    error, = our_errors(completed)
+    assert "armature 'Armature': cannot fit" in error and "volume" in error
+    assert not (tmp_path / "never.blend").exists()

@@ -1,0 +1,89 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Each FBX character's own rig, moved and scaled away, fitted back by the operator."""
+
+import bpy
+import numpy as np
+import pytest
+
+import blender_scene as bs
+
+CHARACTERS = ["Chick", "Horse", "Male_Casual"]
+REFIT = dict(bones='SELECTED', **bs.TEMPLATE_OPTIONS)  # the bones that carry weight, as a template
+
+
+def axes(bone):
+    """(y, z) axes in armature space (Blender 3.4's Bone.z_axis is relative to the parent)."""
+    matrix = np.array(bone.matrix_local)
+    return matrix[:3, 1], matrix[:3, 2]
+
+
+def z_axes(armature):
+    return {bone.name: axes(bone)[1] for bone in armature.data.bones}
+
+
+@pytest.fixture(params=CHARACTERS)
+def displaced(request, empty_scene):
+    return bs.displaced_character(bs.character(request.param))
+
+
+# The chick's thin legs are pulled up into its body by the CVT energy whatever the options (docs/accuracy.md):
+# a known failure of the fit's accuracy, kept visible here; strict, so that fixing it turns this red.
+ACCURACY_CASES = [pytest.param("Chick", marks=pytest.mark.xfail(strict=True, reason="docs/accuracy.md")),
+                  "Horse", "Male_Casual"]
+
+
+@pytest.mark.parametrize("name", ACCURACY_CASES)
+def test_fit_moves_the_rig_back_closer_to_the_artists(name, empty_scene):
+    armature, meshes, reference, weighted = bs.displaced_character(bs.character(name))
+    before = bs.mean_joint_error(bs.world_ends(armature, weighted), reference)
+    bs.select(meshes + [armature], armature)
+    assert bpy.ops.object.cvt_fit_armature(**REFIT) == {'FINISHED'}
+    after = bs.mean_joint_error(bs.world_ends(armature, weighted), reference)
+    print(f"{armature.name}: mean joint error {before:.4f} -> {after:.4f}")
+    assert after < before
+
+
+def test_fit_writes_bones_groups_and_binding_and_keeps_the_rig(displaced):
+    armature, meshes, reference, weighted = displaced
+    noted = weighted[0]  # by name: edit mode makes Bone references stale
+    armature.data.bones[noted]["rig_note"] = "kept"
+    armature.pose.bones[noted].constraints.new('COPY_ROTATION')
+    hierarchy = [(b.name, b.parent and b.parent.name, b.use_connect, b.use_deform) for b in armature.data.bones]
+    old_z = z_axes(armature)
+    start = bs.world_ends(armature, weighted)
+
+    bs.select(meshes + [armature], armature)
+    assert bpy.ops.object.cvt_fit_armature(**REFIT) == {'FINISHED'}
+    assert bs.mean_joint_error(bs.world_ends(armature, weighted), start) > 0  # the fit was written
+    # names, hierarchy, flags, custom properties and constraints stay
+    assert [(b.name, b.parent and b.parent.name, b.use_connect, b.use_deform) for b in armature.data.bones] \
+        == hierarchy
+    assert armature.data.bones[noted]["rig_note"] == "kept"
+    assert len(armature.pose.bones[noted].constraints) == 1
+    # roll: each bone's new Z axis is its old one made perpendicular to the new bone
+    for b in armature.data.bones:
+        y, z = axes(b)
+        expected = old_z[b.name] - np.dot(old_z[b.name], y) * y
+        assert np.dot(z, expected / np.linalg.norm(expected)) > 1 - 1e-4, b.name
+    for obj in meshes:
+        weights = bs.group_memberships(obj)
+        assert ((weights > 0).sum(axis=1) == 1).all(), obj.name
+        assert set(weights[weights > 0]) == {1.0}
+        assert {g.name for g in obj.vertex_groups} >= set(weighted)
+        assert [m.object for m in obj.modifiers if m.type == 'ARMATURE'] == [armature]
+        assert obj.parent == armature
+
+
+def test_one_undo_restores_bones_and_groups(displaced):
+    armature, meshes, _, _ = displaced
+    bs.select(meshes + [armature], armature)
+    bpy.ops.ed.undo_push(message="before fit")
+    before = bs.scene_state(armature, meshes)
+    names = armature.name, [obj.name for obj in meshes]
+    # bpy.ops pushes an undo step only when asked to (its third positional argument), as the UI always does
+    assert bpy.ops.object.cvt_fit_armature('EXEC_DEFAULT', True, **REFIT) == {'FINISHED'}
+    assert bs.scene_state(armature, meshes) != before
+    bpy.ops.ed.undo()
+    armature = bpy.data.objects[names[0]]  # undo reloads the data: references are stale
+    meshes = [bpy.data.objects[name] for name in names[1]]
+    bs.assert_same_state(bs.scene_state(armature, meshes), before)

@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Rigify's basic human metarig fitted into a bundled human, then generated."""
+
+import addon_utils
+import bpy
+import numpy as np
+import pytest
+
+import blender_scene as bs
+
+
+@pytest.fixture(scope="module", autouse=True)
+def rigify():
+    addon_utils.enable("rigify", default_set=True)
+    yield
+    addon_utils.disable("rigify")
+
+
+def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
+    low, high = bs.bbox(bs.world_vertices([body])[0])
+    centre = (low + high) / 2
+    rigify_types = {bone.name: bone.rigify_type for bone in metarig.pose.bones}
+    own_groups = {group.name for group in body.vertex_groups}  # the FBX rig's, kept
+    bs.select([body, metarig], metarig)
+    # The add-on's defaults: every deform bone, the paper's gamma; groups named for the rig Rigify will generate.
+    assert bpy.ops.object.cvt_fit_armature(group_prefix="DEF-", bind=False) == {"FINISHED"}
+
+    V, T = bs.world_vertices([body])
+    ends = bs.world_ends(metarig)
+    names = list(ends)
+    points = np.array([end for name in names for end in ends[name]])
+    winding = bs.winding_numbers(points, V, T).reshape(-1, 2)
+    outside = [name for name, w in zip(names, winding) if (w < 0.5).any()]
+    assert not outside, f"bone ends outside the mesh: {outside}"
+    width = V[:, 0].max() - V[:, 0].min()
+    for name, (head, tail) in ends.items():
+        side = {".L": 1, ".R": -1}.get(name[-2:])
+        if side:  # Rigify's .L is the character's left, +X
+            middle = (head + tail) / 2 - centre
+            assert side * middle[0] > 0, name
+            assert side * (head - centre)[0] > -0.01 * width and side * (tail - centre)[0] > -0.01 * width, name
+    assert {bone.name: bone.rigify_type for bone in metarig.pose.bones} == rigify_types
+    fitted_groups = {"DEF-" + name for name in names}
+    assert {group.name for group in body.vertex_groups} == own_groups | fitted_groups
+    weights = bs.group_memberships(body)
+    in_fitted = np.array([group.name in fitted_groups for group in body.vertex_groups])
+    assert ((weights[:, in_fitted] > 0).sum(axis=1) == 1).all()
+    assert not any(m.type == 'ARMATURE' for m in body.modifiers) and body.parent is None
+
+    bs.select([metarig], metarig)
+    assert bpy.ops.pose.rigify_generate() == {'FINISHED'}
+    rig = metarig.data.rigify_target_rig
+    assert rig is not None and rig != metarig
+    deform = {bone.name for bone in rig.data.bones if bone.use_deform}
+    holding = {group.name for group, used in zip(body.vertex_groups, (weights > 0).any(axis=0))
+               if used and group.name in fitted_groups}
+    # every vertex goes to a deform bone of the generated rig, but for the heels: heel.02 is a deform bone of the
+    # metarig that marks the foot's pivot, and Rigify makes no DEF- bone of it (leave it out to avoid that)
+    assert {name for name in holding if not name.startswith("DEF-heel.02")} <= deform
+    assert {"DEF-spine", "DEF-upper_arm.L", "DEF-thigh.R"} <= holding

@@ -1,0 +1,138 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The main job, headless: fit a rig into the bundled character and show the result.
+
+    blender --background --factory-startup --python tools/demo.py -- [--build-dir build] [--out out]
+            [--character tests/data/Male_Casual.fbx] [--rig metarig|own]
+
+--rig metarig (default): Rigify's basic human metarig, scaled to the character's height, is fitted into the mesh
+(groups named DEF-...), Rigify generates the control rig, and the mesh is bound to it. Both rigs are fitted as templates
+(blender_scene.TEMPLATE_OPTIONS: Keep Rig Shape, gamma 0.2).
+--rig own: the character's own skeleton, scaled 0.8 and shifted, is fitted back (its bones that carry weight; the
+others follow them); the report gives the mean joint error before and after against the file's own rig.
+
+Writes OUT/fitted.blend, OUT/report.json and OUT/fitted.png (mesh and fitted bones, front and side), and the
+packaged add-on it ran (OUT/addon, made by tools/build_addon.py from the build). The scene set-up is the Blender
+tests' own (tests/blender/scene/blender_scene.py)."""
+
+import argparse
+import importlib.util
+import json
+import sys
+from dataclasses import asdict
+from pathlib import Path
+
+import addon_utils
+import bpy
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO / "tests" / "blender" / "scene"))
+import blender_scene as bs  # noqa: E402
+
+
+def parse_arguments():
+    parser = argparse.ArgumentParser(prog="demo.py")
+    parser.add_argument("--build-dir", type=Path, default=REPO / "build")
+    parser.add_argument("--out", type=Path, default=REPO / "out")
+    parser.add_argument("--character", type=Path, default=bs.BUNDLED_HUMAN)
+    parser.add_argument("--rig", choices=("metarig", "own"), default="metarig")
+    return parser.parse_args(sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else [])
+
+
+def load_addon(build_dir, out):
+    """Package the add-on from the build and enable it from the package folder, as an installed add-on."""
+    spec = importlib.util.spec_from_file_location("build_addon", REPO / "tools" / "build_addon.py")
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    package = tool.build(REPO, build_dir, out / "addon")["package"]
+    sys.path.insert(0, str(package.parent))
+    import cvt_armature_fit
+    cvt_armature_fit.register()
+    return cvt_armature_fit
+
+
+def bind(body, rig):
+    body.modifiers.clear()
+    body.modifiers.new(name=rig.name, type='ARMATURE').object = rig
+    world = body.matrix_world.copy()
+    body.parent = rig
+    body.matrix_parent_inverse = rig.matrix_world.inverted()
+    body.matrix_world = world
+
+
+def picture(path, body, armature, fitted_names, title, reference=None):
+    """Mesh edges and bones projected front (XZ) and side (YZ): fitted bones solid, the bones that follow them
+    dotted, the file's own rig dashed grey; blue left (.L), red right (.R)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+    pose_position = armature.data.pose_position
+    armature.data.pose_position = 'REST'  # the mesh as the bones were fitted into it
+    V, T = bs.world_vertices([body])
+    armature.data.pose_position = pose_position
+    ends = bs.world_ends(armature)
+    figure, axes = plt.subplots(1, 2, figsize=(12, 7), gridspec_kw={"width_ratios": [2.2, 1]})
+    for axis, (i, j), view in zip(axes, ((0, 2), (1, 2)), ("front", "side")):
+        axis.add_collection(LineCollection(V[T[:, [0, 1, 2, 0]]][:, :, [i, j]], colors="0.8", linewidths=0.4))
+        for head, tail in (reference or {}).values():
+            axis.plot([head[i], tail[i]], [head[j], tail[j]], color="0.45", lw=1, ls="--")
+        for name, (head, tail) in ends.items():
+            colour = "tab:blue" if ".L" in name else "tab:red" if ".R" in name else "black"
+            axis.plot([head[i], tail[i]], [head[j], tail[j]], color=colour, lw=2,
+                      ls="-" if name in fitted_names else ":")
+            axis.plot([head[i]], [head[j]], "o", color=colour, ms=3)
+        axis.set_aspect("equal")
+        axis.autoscale()
+        axis.set_title(view)
+        axis.axis("off")
+    figure.suptitle(title, fontsize=10)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
+def main():
+    arguments = parse_arguments()
+    out = arguments.out.resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    addon = load_addon(arguments.build_dir.resolve(), out)
+    bpy.ops.wm.read_homefile(use_empty=True)
+    report = {"character": str(arguments.character), "rig": arguments.rig, "blender": bpy.app.version_string}
+    if arguments.rig == "metarig":
+        addon_utils.enable("rigify", default_set=True)
+        armature, body = bs.human_with_metarig(arguments.character)
+        options = addon.core.options.FitOptions(bones="SELECTED", group_prefix="DEF-", bind=False, **bs.TEMPLATE_OPTIONS)
+        reference = None
+    else:
+        armature, meshes, reference, _ = bs.displaced_character(arguments.character)
+        body = meshes[0]
+        report["mean_joint_error_before"] = bs.mean_joint_error(bs.world_ends(armature, reference), reference)
+        options = addon.core.options.FitOptions(bones="SELECTED", **bs.TEMPLATE_OPTIONS)
+    report["options"] = asdict(options)
+    entry, line = addon.blender.pipeline.fit(bpy.context, armature, [body], options)
+    print(f"demo: {line}")
+    report["fit"] = entry
+    if reference is not None:
+        report["mean_joint_error_after"] = bs.mean_joint_error(bs.world_ends(armature, reference), reference)
+        print(f"demo: mean joint error {report['mean_joint_error_before']:.4f} -> "
+              f"{report['mean_joint_error_after']:.4f}")
+    picture(out / "fitted.png", body, armature, set(entry["fitted_bones"]),
+            f"{arguments.character.stem}, {arguments.rig}: {line}", reference)
+    if arguments.rig == "metarig":
+        bs.select([armature], armature)
+        bpy.ops.pose.rigify_generate()
+        rig = armature.data.rigify_target_rig
+        bind(body, rig)
+        report["generated_rig"] = rig.name
+    bpy.ops.wm.save_as_mainfile(filepath=str(out / "fitted.blend"), check_existing=False)
+    (out / "report.json").write_text(json.dumps(report, indent=2) + "\n")
+    print(f"demo: wrote {out / 'fitted.blend'}, {out / 'report.json'}, {out / 'fitted.png'}")
+
+
+if __name__ == "__main__":
+    try:
+        main()
+    except Exception as error:
+        print(f"demo.py: error: {error}", file=sys.stderr)
+        sys.exit(1)
+    sys.exit(0)

@@ -112,7 +112,8 @@ void facet_windings(const Domain& domain, std::size_t bisector_count, Scratch& s
       for (std::size_t f = 0; f < facet_count; ++f)
         if (!walked[f]) {
           const LabelledPolygon& facet = s.polytope.facets[f];
-          known[vertex_key(s.polytope.facet_plane[f], facet, 0)] = domain.tree->winding_number(facet.vertices[0]);
+          known[vertex_key(s.polytope.facet_plane[f], facet, 0)] =
+              domain.tree->winding_number(domain.corners, facet.vertices[0]);
           break;
         }
     }
@@ -183,8 +184,9 @@ CellMoments clip_cell_local(const Domain& domain, const Vec3& p, const std::vect
     if (holds_box) return clip_cell_local(domain, p, {}, s);
     return moments;
   }
-  domain.tree->triangles_in_cell(s.planes, m, s.candidates);
-  for (int t : s.candidates) clip_triangle(domain, static_cast<std::size_t>(t), p, m, s, moments);
+  // Nodes of the tree wholly inside the cell add their moment sums; the triangles of those crossing it are clipped.
+  domain.tree->visit_cell(s.planes, m, p, moments,
+                          [&](int t) { clip_triangle(domain, static_cast<std::size_t>(t), p, m, s, moments); });
   facet_windings(domain, m, s);
   integrate_facets(p, m, s, moments);
   return moments;

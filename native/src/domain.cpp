@@ -5,6 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "graphcvt/soup_tree.h"
@@ -53,9 +54,7 @@ bool is_closed(const Points& V, const Triangles& T) {
   return true;
 }
 
-namespace {
-
-void check_soup(const Points& V, const Triangles& T) {
+void validate_soup(const Points& V, const Triangles& T) {
   if (V.rows() == 0) throw std::invalid_argument("mesh has no vertices");
   if (T.rows() == 0) throw std::invalid_argument("mesh has no triangles");
   for (Eigen::Index i = 0; i < V.rows(); ++i)
@@ -68,18 +67,20 @@ void check_soup(const Points& V, const Triangles& T) {
                                     std::to_string(T(t, c)) + " out of range [0, " + std::to_string(V.rows()) + ")");
 }
 
-}  // namespace
-
-Domain prepare_domain(const Points& V, const Triangles& T) {
-  check_soup(V, T);
-  Domain domain;
-  domain.bbox_min = Vec3::Constant(INFINITY);
-  domain.bbox_max = Vec3::Constant(-INFINITY);
+std::pair<Vec3, Vec3> soup_bounding_box(const Points& V, const Triangles& T) {
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
   for (Eigen::Index t = 0; t < T.rows(); ++t)
     for (int c = 0; c < 3; ++c) {
-      domain.bbox_min = domain.bbox_min.cwiseMin(V.row(T(t, c)).transpose());
-      domain.bbox_max = domain.bbox_max.cwiseMax(V.row(T(t, c)).transpose());
+      lo = lo.cwiseMin(V.row(T(t, c)).transpose());
+      hi = hi.cwiseMax(V.row(T(t, c)).transpose());
     }
+  return {lo, hi};
+}
+
+Domain prepare_domain(const Points& V, const Triangles& T) {
+  validate_soup(V, T);
+  Domain domain;
+  std::tie(domain.bbox_min, domain.bbox_max) = soup_bounding_box(V, T);
   const double diagonal = domain.bbox_diagonal();
   const double volume = signed_volume(V, T);
   if (!(std::abs(volume) > 1e-9 * diagonal * diagonal * diagonal))

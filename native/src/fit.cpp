@@ -166,9 +166,10 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const auto start = std::chrono::steady_clock::now();
   validate_graph(X, E);
   check_options(options, X.rows());
-  const Domain caller_domain = prepare_domain(V, T);
-  const Normalisation units{0.5 * (caller_domain.bbox_min + caller_domain.bbox_max),
-                            1.0 / caller_domain.bbox_diagonal()};
+  validate_soup(V, T);
+  const auto [lo, hi] = soup_bounding_box(V, T);
+  if (!((hi - lo).norm() > 0)) throw std::invalid_argument("mesh encloses no volume: all its vertices coincide");
+  const Normalisation units{0.5 * (lo + hi), 1.0 / (hi - lo).norm()};
   const Domain domain = prepare_domain(units.apply(V), T);
   const double h = options.h > 0 ? options.h * units.scale : options.h_fraction;
 
@@ -179,9 +180,9 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     if (!is_fixed[j]) free_joints.push_back(static_cast<int>(j));
 
   FitResult result;
-  result.volume = caller_domain.volume;
-  result.flipped = caller_domain.flipped;
-  result.warnings = caller_domain.warnings;
+  result.volume = domain.volume / std::pow(units.scale, 3);
+  result.flipped = domain.flipped;
+  result.warnings = domain.warnings;
 
   Points rest = units.apply(X);
   Points joints = rest;

@@ -1,24 +1,127 @@
 #include "graphcvt/soup_tree.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iterator>
+#include <numeric>
 
 namespace graphcvt {
+
+void MomentSums::add_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double d = a.dot(b.cross(c));
+  const Vec3 n = a.cross(b) + b.cross(c) + c.cross(a);
+  const Vec3 s = a + b + c;
+  const double q = a.squaredNorm() + b.squaredNorm() + c.squaredNorm() + a.dot(b) + b.dot(c) + c.dot(a);
+  D += d;
+  N += n;
+  Ds += d * s;
+  M += s * n.transpose();
+  DA += d * q;
+  AN += q * n;
+}
+
+void MomentSums::add(const MomentSums& o) {
+  D += o.D;
+  N += o.N;
+  Ds += o.Ds;
+  M += o.M;
+  DA += o.DA;
+  AN += o.AN;
+}
+
+void MomentSums::add_to(const Vec3& p, CellMoments& moments) const {
+  const double six_volume = D - p.dot(N);
+  const double pp = p.squaredNorm();
+  moments.mass += six_volume / 6.0;
+  moments.first_moment += (six_volume * p + Ds - M * p) / 24.0;
+  moments.energy += (DA - 4 * p.dot(Ds) + 6 * pp * D - p.dot(AN) + 4 * p.dot(M * p) - 6 * pp * p.dot(N)) / 60.0;
+}
+
+namespace {
+
+constexpr int leaf_size = 8;
+
+Vec3 corner_point(const std::vector<double>& corners, int t, int c) {
+  return Eigen::Map<const Vec3>(&corners[9 * static_cast<std::size_t>(t) + 3 * c]);
+}
+
+}  // namespace
+
+SoupTree::SoupTree(const std::vector<double>& corners) {
+  const int count = static_cast<int>(corners.size() / 9);
+  order_.resize(count);
+  std::iota(order_.begin(), order_.end(), 0);
+  nodes_.reserve(2 * (count / leaf_size + 1));
+  build(corners, 0, count);
+}
+
+// Median split along the longest side of the centroids' box; a node's sums are its children's.
+int SoupTree::build(const std::vector<double>& corners, int begin, int end) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  Vec3 centre_lo = lo, centre_hi = hi;
+  for (int i = begin; i < end; ++i) {
+    Vec3 centre = Vec3::Zero();
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 v = corner_point(corners, order_[i], c);
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+      centre += v / 3.0;
+    }
+    centre_lo = centre_lo.cwiseMin(centre);
+    centre_hi = centre_hi.cwiseMax(centre);
+  }
+  nodes_[index].lo = lo;
+  nodes_[index].hi = hi;
+  nodes_[index].begin = begin;
+  nodes_[index].end = end;
+  if (end - begin <= leaf_size) {
+    for (int i = begin; i < end; ++i)
+      nodes_[index].sums.add_triangle(corner_point(corners, order_[i], 0), corner_point(corners, order_[i], 1),
+                                      corner_point(corners, order_[i], 2));
+    return index;
+  }
+  int axis = 0;
+  (centre_hi - centre_lo).maxCoeff(&axis);
+  const int middle = begin + (end - begin) / 2;
+  auto centre_along = [&](int t) {
+    return corner_point(corners, t, 0)[axis] + corner_point(corners, t, 1)[axis] + corner_point(corners, t, 2)[axis];
+  };
+  std::nth_element(order_.begin() + begin, order_.begin() + middle, order_.begin() + end, [&](int a, int b) {
+    return centre_along(a) < centre_along(b) || (centre_along(a) == centre_along(b) && a < b);
+  });
+  const int left = build(corners, begin, middle);
+  const int right = build(corners, middle, end);
+  nodes_[index].left = left;
+  nodes_[index].right = right;
+  nodes_[index].sums.add(nodes_[left].sums);
+  nodes_[index].sums.add(nodes_[right].sums);
+  return index;
+}
+
+int SoupTree::classify(const Node& node, const std::vector<BisectorPlane>& planes, std::size_t count) {
+  bool inside_all = true;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Vec3& n = planes[k].normal;
+    // The box corners lowest and highest along the plane's normal bound the side of every point of the box.
+    double lowest = 0, highest = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double a = n[axis] * node.lo[axis], b = n[axis] * node.hi[axis];
+      lowest += std::min(a, b);
+      highest += std::max(a, b);
+    }
+    if (lowest - planes[k].offset > 0) return -1;
+    if (highest - planes[k].offset > 0) inside_all = false;
+  }
+  return inside_all ? 1 : 0;
+}
 
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Triangle = Kernel::Triangle_3;
-using Iterator = std::vector<Triangle>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<Kernel, Iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
 Kernel::Point_3 point(const Vec3& v) { return {v[0], v[1], v[2]}; }
 
@@ -26,99 +129,54 @@ Kernel::Point_3 point(const Vec3& v) { return {v[0], v[1], v[2]}; }
 constexpr std::array<std::array<double, 3>, 4> ray_directions = {
     {{0.5741, 0.3612, 0.7349}, {-0.4127, 0.8533, 0.3187}, {0.2219, -0.6470, 0.7295}, {-0.8061, -0.3313, -0.4903}}};
 
-}  // namespace
-
-struct SoupTree::Tree {
-  std::vector<Triangle> triangles;
-  ::graphcvt::Tree tree;
-};
-
-SoupTree::SoupTree(const std::vector<double>& corners) : tree_(std::make_unique<Tree>()) {
-  const std::size_t count = corners.size() / 9;
-  tree_->triangles.reserve(count);
-  for (std::size_t t = 0; t < count; ++t) {
-    const double* c = &corners[9 * t];
-    tree_->triangles.emplace_back(Kernel::Point_3(c[0], c[1], c[2]), Kernel::Point_3(c[3], c[4], c[5]),
-                                  Kernel::Point_3(c[6], c[7], c[8]));
+// Whether the ray y + t d, t >= 0, meets the box (slab test, with the box grown by a hair to stay conservative).
+bool ray_meets_box(const Vec3& y, const Vec3& d, const Vec3& lo, const Vec3& hi) {
+  double t0 = 0, t1 = INFINITY;
+  const double grow = 1e-9 * (hi - lo).norm() + 1e-300;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double a = (lo[axis] - grow - y[axis]) / d[axis], b = (hi[axis] + grow - y[axis]) / d[axis];
+    t0 = std::max(t0, std::min(a, b));
+    t1 = std::min(t1, std::max(a, b));
   }
-  tree_->tree.insert(tree_->triangles.begin(), tree_->triangles.end());
-  tree_->tree.build();
+  return t0 <= t1;
 }
-
-SoupTree::~SoupTree() = default;
-
-namespace {
-
-struct CellQuery {
-  const std::vector<BisectorPlane>& planes;
-  std::size_t count;
-};
-
-// Traversal traits for CGAL's AABB_tree::traversal: prune a node whose box lies wholly outside one plane.
-class CollectInCell {
- public:
-  CollectInCell(Iterator first, std::vector<int>& out) : first_(first), out_(out) {}
-  bool go_further() const { return true; }
-  template <typename Node>
-  bool do_intersect(const CellQuery& q, const Node& node) const {
-    const CGAL::Bbox_3& b = node.bbox();
-    for (std::size_t k = 0; k < q.count; ++k) {
-      // The box corner lowest along the plane's normal: if even it is outside, all of the box is.
-      const Vec3& n = q.planes[k].normal;
-      const double lowest = (n[0] > 0 ? n[0] * b.xmin() : n[0] * b.xmax()) +
-                            (n[1] > 0 ? n[1] * b.ymin() : n[1] * b.ymax()) +
-                            (n[2] > 0 ? n[2] * b.zmin() : n[2] * b.zmax());
-      if (lowest > q.planes[k].offset) return false;
-    }
-    return true;
-  }
-  void intersection(const CellQuery& q, const Primitive& primitive) {
-    const Triangle& t = *primitive.id();
-    for (std::size_t k = 0; k < q.count; ++k) {
-      bool outside = true;
-      for (int c = 0; c < 3 && outside; ++c) outside = q.planes[k].side(Vec3(t[c].x(), t[c].y(), t[c].z())) > 0;
-      if (outside) return;
-    }
-    out_.push_back(static_cast<int>(primitive.id() - first_));
-  }
-
- private:
-  Iterator first_;
-  std::vector<int>& out_;
-};
 
 }  // namespace
 
-void SoupTree::triangles_in_cell(const std::vector<BisectorPlane>& planes, std::size_t count,
-                                 std::vector<int>& out) const {
-  out.clear();
-  CollectInCell collect(tree_->triangles.begin(), out);
-  tree_->tree.traversal(CellQuery{planes, count}, collect);
-  std::sort(out.begin(), out.end());  // the soup's order, so that sums do not depend on the tree's
-}
-
-int SoupTree::winding_number(const Vec3& y) const {
-  std::vector<Primitive::Id> hits;
-  for (const auto& d : ray_directions) {
-    hits.clear();
-    const Kernel::Ray_3 ray(point(y), Kernel::Vector_3(d[0], d[1], d[2]));
-    tree_->tree.all_intersected_primitives(ray, std::back_inserter(hits));
+int SoupTree::winding_number(const std::vector<double>& corners, const Vec3& y) const {
+  std::vector<int> stack;
+  for (const auto& direction : ray_directions) {
+    const Vec3 d(direction[0], direction[1], direction[2]);
+    const Kernel::Point_3 from = point(y), towards = point(y + d);
     int winding = 0;
     bool grazing = false;
-    for (const auto& id : hits) {
-      const Triangle& t = *id;
-      // The ray crosses the triangle's interior iff it passes strictly on one side of each edge: all three
-      // orientations of (y, y + d, edge) agree; a zero means it grazes an edge or a corner.
-      const Kernel::Point_3 far = point(y + Vec3(d[0], d[1], d[2]));
-      int sides[3];
-      for (int e = 0; e < 3; ++e) sides[e] = CGAL::orientation(point(y), far, t[e], t[(e + 1) % 3]);
-      if (sides[0] == 0 || sides[1] == 0 || sides[2] == 0) {
-        grazing = true;
-        break;
+    stack.assign(1, 0);
+    while (!stack.empty() && !grazing) {
+      const Node& node = nodes_[stack.back()];
+      stack.pop_back();
+      if (!ray_meets_box(y, d, node.lo, node.hi)) continue;
+      if (node.left >= 0) {
+        stack.push_back(node.left);
+        stack.push_back(node.right);
+        continue;
       }
-      if (sides[0] != sides[1] || sides[1] != sides[2]) continue;  // a degenerate (flat) triangle
-      const double along = CGAL::cross_product(t[1] - t[0], t[2] - t[0]) * Kernel::Vector_3(d[0], d[1], d[2]);
-      if (along != 0) winding += along > 0 ? 1 : -1;
+      for (int i = node.begin; i < node.end && !grazing; ++i) {
+        const Vec3 a = corner_point(corners, order_[i], 0), b = corner_point(corners, order_[i], 1),
+                   c = corner_point(corners, order_[i], 2);
+        const Vec3 n = (b - a).cross(c - a);
+        const double along = n.dot(d);
+        if (along == 0 || n.dot(a - y) / along <= 0) continue;  // parallel, or the plane is behind y
+        // The line crosses the triangle's interior iff it passes strictly on one side of each edge (exact
+        // orientations); a zero means it grazes an edge or a corner, where two triangles would both count.
+        const Kernel::Point_3 q[3] = {point(a), point(b), point(c)};
+        int sides[3];
+        for (int e = 0; e < 3; ++e) sides[e] = CGAL::orientation(from, towards, q[e], q[(e + 1) % 3]);
+        if (sides[0] == 0 || sides[1] == 0 || sides[2] == 0) {
+          grazing = true;
+        } else if (sides[0] == sides[1] && sides[1] == sides[2]) {
+          winding += along > 0 ? 1 : -1;
+        }
+      }
     }
     if (!grazing) return winding;
   }

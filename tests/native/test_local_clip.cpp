@@ -25,11 +25,11 @@ TEST(local_clip, winding_numbers_count_the_pieces_around_a_point) {
   const Mesh two = merged(box(Vec3(0, 0, 0), Vec3(2, 1, 1)), box(Vec3(1, 0, 0), Vec3(3, 1, 1)));
   const Domain domain = prepare_domain(two.V, two.T);
   ASSERT_TRUE(domain.tree);
-  EXPECT_EQ(domain.tree->winding_number(Vec3(0.5, 0.5, 0.5)), 1);
-  EXPECT_EQ(domain.tree->winding_number(Vec3(1.5, 0.5, 0.5)), 2);
-  EXPECT_EQ(domain.tree->winding_number(Vec3(2.5, 0.3, 0.7)), 1);
-  EXPECT_EQ(domain.tree->winding_number(Vec3(4, 0.5, 0.5)), 0);
-  EXPECT_EQ(domain.tree->winding_number(Vec3(-1, -1, -1)), 0);
+  EXPECT_EQ(domain.tree->winding_number(domain.corners, Vec3(0.5, 0.5, 0.5)), 1);
+  EXPECT_EQ(domain.tree->winding_number(domain.corners, Vec3(1.5, 0.5, 0.5)), 2);
+  EXPECT_EQ(domain.tree->winding_number(domain.corners, Vec3(2.5, 0.3, 0.7)), 1);
+  EXPECT_EQ(domain.tree->winding_number(domain.corners, Vec3(4, 0.5, 0.5)), 0);
+  EXPECT_EQ(domain.tree->winding_number(domain.corners, Vec3(-1, -1, -1)), 0);
 }
 
 void expect_methods_agree(const Mesh& mesh, const Points& P, const std::string& what) {

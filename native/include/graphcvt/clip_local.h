@@ -29,7 +29,6 @@ struct LocalClipScratch {
   CellPolytope polytope;
   LabelledPolygon polygon, clipped;
   std::vector<double> sides;
-  std::vector<int> candidates;
   std::vector<std::vector<Vec3>> cuts;           // per plane: (entry, exit) pairs of the cap
   std::vector<std::vector<Crossing>> crossings;  // per plane
   std::vector<std::vector<int>> vertex_winding;  // per facet, per vertex

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "graphcvt/types.h"
@@ -33,6 +34,13 @@ struct Domain {
 // @param[in] T  #T by 3 vertex indices
 // @throws std::invalid_argument naming the problem
 Domain prepare_domain(const Points& V, const Triangles& T);
+
+// Checks the soup: at least one vertex and one triangle, finite coordinates, indices in range.
+// @throws std::invalid_argument naming the problem
+void validate_soup(const Points& V, const Triangles& T);
+
+// Bounding box of the vertices that triangles use; the soup must be valid.
+std::pair<Vec3, Vec3> soup_bounding_box(const Points& V, const Triangles& T);
 
 // The signed volume sum det(a,b,c)/6 of a soup (positive for outward faces); no validation.
 double signed_volume(const Points& V, const Triangles& T);

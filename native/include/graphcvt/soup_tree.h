@@ -1,33 +1,83 @@
-// A bounding volume hierarchy over the soup's triangles (CGAL AABB tree): which triangles are near a box, and
-// the winding number of the soup about a point.
+// A bounding volume hierarchy over the soup's triangles whose nodes carry moment sums: the 20 numbers that give,
+// for any apex p, the mass, first moment and Lloyd energy of the oriented tetrahedra (p, a, b, c) over all of a
+// node's triangles (section 4.3) in O(1). A cell then pays for the triangles its boundary crosses, not for all.
 #pragma once
 
-#include <memory>
 #include <vector>
 
+#include "graphcvt/cell_moments.h"
 #include "graphcvt/clip_plane.h"
 #include "graphcvt/types.h"
 
 namespace graphcvt {
 
+// Sums over a set of triangles (a, b, c) of D = det(a, b, c), N = a x b + b x c + c x a, s = a + b + c and
+// A = |a|^2 + |b|^2 + |c|^2 + a.b + b.c + c.a. With V = (D - p.N)/6 the tetrahedron (p, a, b, c) has
+// mass V, first moment V (p + s)/4 and energy V/10 (A - 4 p.s + 6 |p|^2), so the set's moments are
+// mass = (sum D - p.sum N)/6, first = ((sum D - p.sum N) p + sum D s - M p)/24 with M = sum s N^T,
+// energy = (sum DA - 4 p.sum Ds + 6|p|^2 sum D - p.sum AN + 4 p^T M p - 6|p|^2 p.sum N)/60.
+struct MomentSums {
+  double D = 0, DA = 0;
+  Vec3 N = Vec3::Zero(), Ds = Vec3::Zero(), AN = Vec3::Zero();
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+
+  void add_triangle(const Vec3& a, const Vec3& b, const Vec3& c);
+  void add(const MomentSums& other);
+  // Adds the moments of the tetrahedra from apex p over the summed triangles.
+  void add_to(const Vec3& p, CellMoments& moments) const;
+};
+
 class SoupTree {
  public:
-  // @param[in] corners  #T*9 triangle corners, outward orientation (Domain::corners)
+  // @param[in] corners  #T*9 triangle corners, outward orientation (Domain::corners); the queries take the same
+  // array again, so that the tree holds no reference into the Domain that owns both.
   explicit SoupTree(const std::vector<double>& corners);
-  ~SoupTree();
 
-  // Indices of the triangles not wholly outside one of the half-spaces `planes[0..count)` (a superset of those
-  // that meet their intersection): the tree is walked with each node's box tested against every plane.
-  void triangles_in_cell(const std::vector<BisectorPlane>& planes, std::size_t count, std::vector<int>& out) const;
+  // For the cell of p bounded by planes[0..count): adds the moments of every node wholly inside it and calls
+  // `crossing(t)` for each triangle of the nodes that cross one of its planes. Nodes wholly outside one plane are
+  // skipped.
+  template <typename Crossing>
+  void visit_cell(const std::vector<BisectorPlane>& planes, std::size_t count, const Vec3& p, CellMoments& inside,
+                  Crossing&& crossing) const;
 
   // w(y) = number of times the soup winds around y: the signed count of its triangles that a ray from y crosses
   // (+1 where it leaves through a face, -1 where it enters). 1 inside a closed outward solid, 0 outside, 2 where two
   // pieces overlap. The ray's direction is generic, and a ray that grazes an edge is cast again in another one.
-  int winding_number(const Vec3& y) const;
+  int winding_number(const std::vector<double>& corners, const Vec3& y) const;
 
  private:
-  struct Tree;
-  std::unique_ptr<Tree> tree_;
+  struct Node {
+    Vec3 lo, hi;
+    int left = -1, right = -1;  // children, or -1 for a leaf
+    int begin = 0, end = 0;     // range in order_
+    MomentSums sums;
+  };
+  int build(const std::vector<double>& corners, int begin, int end);
+  // -1: the box is wholly outside a plane; 1: wholly inside all; 0: crossing.
+  static int classify(const Node& node, const std::vector<BisectorPlane>& planes, std::size_t count);
+
+  std::vector<int> order_;  // triangle indices, grouped by node
+  std::vector<Node> nodes_;
 };
+
+template <typename Crossing>
+void SoupTree::visit_cell(const std::vector<BisectorPlane>& planes, std::size_t count, const Vec3& p,
+                          CellMoments& inside, Crossing&& crossing) const {
+  std::vector<int> stack = {0};
+  while (!stack.empty()) {
+    const Node& node = nodes_[stack.back()];
+    stack.pop_back();
+    const int side = classify(node, planes, count);
+    if (side < 0) continue;
+    if (side > 0) {
+      node.sums.add_to(p, inside);
+    } else if (node.left < 0) {
+      for (int i = node.begin; i < node.end; ++i) crossing(order_[i]);
+    } else {
+      stack.push_back(node.right);
+      stack.push_back(node.left);
+    }
+  }
+}
 
 }  // namespace graphcvt

@@ -50,7 +50,7 @@ def main():
     scale = [row for row in rows if row.get("group") == "scale"]
     table5 = [row for row in rows if row.get("group") != "scale"]
 
-    fig, ax = plt.subplots(figsize=(10, 5), dpi=110)
+    fig, ax = plt.subplots(figsize=(8, 6.5), dpi=110)
     for key, label, marker, colour in PATHS:
         all_t, all_ms = points(rows, key)
         if not len(all_t):
@@ -86,8 +86,8 @@ def main():
     ax.set_title(f"graphcvt clipping cost, {machine.get('cpu', '?')} ({machine.get('hardware_threads', '?')} vCPU), "
                  "single thread", fontsize=9)
     ax.grid(True, which="both", linewidth=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
-    fig.tight_layout()
+    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=7, frameon=False)
+    fig.tight_layout(rect=(0, 0.14, 1, 1))
     fig.savefig(args.output)
     print(f"wrote {os.path.normpath(args.output)}")
 

@@ -310,13 +310,14 @@ ordered_json measure_evaluation(const bench::BenchCase& c, const Options& option
   return row;
 }
 
-// Child, part "fit": the whole fit_graph with the fast clipper, single thread, from the character's own skeleton.
+// Child, part "fit": the whole fit_graph with the local clipper (the fastest; it falls back to the pipeline on
+// open soups), single thread, from the character's own skeleton.
 ordered_json measure_fit(const bench::BenchCase& c, const Options& options) {
   ordered_json row = describe(c);
   row["fit_rss_before_mib"] = status_mib("VmRSS");
   row["fit_peak_is_fit_only"] = reset_peak_memory();
   FitOptions fit_options;
-  fit_options.method = ClipMethod::fast;
+  fit_options.method = ClipMethod::local;
   fit_options.threads = 1;
   const auto start = Clock::now();
   bool over_budget = false;

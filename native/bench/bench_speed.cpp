@@ -254,7 +254,7 @@ std::vector<std::pair<std::string, ClipMethod>> other_methods() {
 ordered_json measure_evaluation(const bench::BenchCase& c, const Options& options) {
   const NormalisedCase n = normalise(c);
   const auto prepare_start = Clock::now();
-  const Domain domain = prepare_domain(n.V, n.T);
+  const Domain domain = prepare_domain(n.V, n.T, /*with_tree=*/true);
   const double prepare_ms = milliseconds_since(prepare_start);
   const Samples samples = sample_graph(n.X, n.E, kH);
   const Points P = sample_positions(n.X, n.E, samples);

@@ -182,8 +182,8 @@ PYBIND11_MODULE(graphcvt, m) {
         Energy energy;
         {
           py::gil_scoped_release release;
-          energy =
-              evaluate_energy(prepare_domain(vertices, triangles), joints, segments, samples, gamma, clip, threads);
+          energy = evaluate_energy(prepare_domain(vertices, triangles, clip == ClipMethod::local), joints, segments,
+                                   samples, gamma, clip, threads);
         }
         return py::make_tuple(energy.value, energy.gradient);
       },
@@ -200,7 +200,7 @@ PYBIND11_MODULE(graphcvt, m) {
         std::vector<CellMoments> cells;
         {
           py::gil_scoped_release release;
-          cells = clipped_cells(prepare_domain(vertices, triangles), points, clip, threads);
+          cells = clipped_cells(prepare_domain(vertices, triangles, clip == ClipMethod::local), points, clip, threads);
         }
         std::vector<double> mass, energy;
         Points centroid(cells.size(), 3);

@@ -34,6 +34,8 @@ std::vector<BisectorPlane> site_planes(const Points& P, const VoronoiNeighbours&
 
 std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads) {
   if (P.rows() == 0) throw std::invalid_argument("no points to compute cells for");
+  if (method == ClipMethod::local && !domain.indexed)
+    throw std::logic_error("the local clipper needs a domain prepared with its tree (prepare_domain with_tree)");
   const VoronoiNeighbours voronoi = voronoi_neighbours(P);
   const int site_count = static_cast<int>(voronoi.site_point.size());
   std::vector<CellMoments> site_cells(site_count);

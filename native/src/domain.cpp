@@ -77,7 +77,7 @@ std::pair<Vec3, Vec3> soup_bounding_box(const Points& V, const Triangles& T) {
   return {lo, hi};
 }
 
-Domain prepare_domain(const Points& V, const Triangles& T) {
+Domain prepare_domain(const Points& V, const Triangles& T, bool with_tree) {
   validate_soup(V, T);
   Domain domain;
   std::tie(domain.bbox_min, domain.bbox_max) = soup_bounding_box(V, T);
@@ -98,6 +98,8 @@ Domain prepare_domain(const Points& V, const Triangles& T) {
     for (int c = 0; c < 3; ++c)
       for (int k = 0; k < 3; ++k) domain.corners[t * 9 + c * 3 + k] = V(corner_vertex[c], k);
   }
+  if (!with_tree) return domain;
+  domain.indexed = true;
   domain.closed = is_closed(V, T);
   if (domain.closed) domain.tree = std::make_shared<const SoupTree>(domain.corners);
   return domain;

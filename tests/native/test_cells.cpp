@@ -42,7 +42,7 @@ TEST(cells, exact_volumes_of_the_test_solids) {
 
 TEST(cells, masses_sum_to_the_volume_on_closed_meshes) {
   for (const auto& [name, mesh] : closed_meshes()) {
-    const Domain domain = prepare_domain(mesh.V, mesh.T);
+    const Domain domain = prepare_domain(mesh.V, mesh.T, true);
     for (unsigned seed = 1; seed <= 3; ++seed) {
       const Points P = random_points(40, domain.bbox_min, domain.bbox_max, seed);
       for (ClipMethod method : {ClipMethod::fast, ClipMethod::local, ClipMethod::reference}) {
@@ -58,7 +58,7 @@ TEST(cells, masses_sum_to_the_volume_on_closed_meshes) {
 TEST(cells, points_on_a_line_in_a_box_give_analytic_slabs) {
   const double L = 4;
   const Mesh mesh = box(Vec3(0, 0, 0), Vec3(L, 1, 1));
-  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   const std::vector<double> x = {0.3, 0.9, 1.0, 2.2, 3.7};
   Points P(x.size(), 3);
   for (std::size_t i = 0; i < x.size(); ++i) P.row(i) << x[i], 0.5, 0.5;
@@ -80,7 +80,7 @@ TEST(cells, points_on_a_line_in_a_box_give_analytic_slabs) {
 }
 
 void expect_fast_equals_reference(const Mesh& mesh, const Points& P, const std::string& what) {
-  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   const std::vector<CellMoments> reference = clipped_cells(domain, P, ClipMethod::reference);
   for (ClipMethod method : {ClipMethod::fast, ClipMethod::local}) {
     const std::vector<CellMoments> fast = clipped_cells(domain, P, method);
@@ -99,7 +99,7 @@ void expect_fast_equals_reference(const Mesh& mesh, const Points& P, const std::
 
 TEST(cells, fast_path_equals_reference_on_random_points) {
   for (const auto& [name, mesh] : closed_meshes()) {
-    const Domain domain = prepare_domain(mesh.V, mesh.T);
+    const Domain domain = prepare_domain(mesh.V, mesh.T, true);
     expect_fast_equals_reference(mesh, random_points(30, domain.bbox_min, domain.bbox_max, 11), name);
   }
   const Mesh open = with_holes(torus(1.0, 0.35, 24, 12), 7);
@@ -111,14 +111,14 @@ TEST(cells, fast_path_equals_reference_on_real_characters) {
   for (const std::string name : {"Animated_Men_Characters_-_Feb_2019__Male_Casual", "Animal_Pack_Vol.2_-_Jul_2017__Cat",
                                  "Animated_Robot_-_Oct_2018__Robot"}) {
     const Mesh mesh = character_mesh(name);
-    const Domain domain = prepare_domain(mesh.V, mesh.T);
+    const Domain domain = prepare_domain(mesh.V, mesh.T, true);
     expect_fast_equals_reference(mesh, random_points(25, domain.bbox_min, domain.bbox_max, 3), name);
   }
 }
 
 TEST(cells, coincident_points_share_their_cell) {
   const Mesh mesh = box(Vec3(0, 0, 0), Vec3(2, 1, 1));
-  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   Points P(3, 3);
   P << 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 1.5, 0.5, 0.5;
   const std::vector<CellMoments> cells = clipped_cells(domain, P, ClipMethod::fast);
@@ -129,7 +129,7 @@ TEST(cells, coincident_points_share_their_cell) {
 
 TEST(cells, coplanar_points_give_prism_cells) {
   const Mesh mesh = box(Vec3(0, 0, 0), Vec3(1, 1, 1));
-  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   // Four points in the plane z = 0.5 at the centres of the four quarter squares: each cell is a quarter prism.
   Points P(4, 3);
   P << 0.25, 0.25, 0.5, 0.75, 0.25, 0.5, 0.25, 0.75, 0.5, 0.75, 0.75, 0.5;
@@ -139,7 +139,7 @@ TEST(cells, coplanar_points_give_prism_cells) {
 
 TEST(cells, single_point_cell_is_the_whole_domain) {
   const Mesh mesh = l_solid();
-  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   Points P(1, 3);
   P << 5, 5, 5;
   const std::vector<CellMoments> cells = clipped_cells(domain, P, ClipMethod::fast);
@@ -148,7 +148,7 @@ TEST(cells, single_point_cell_is_the_whole_domain) {
 
 TEST(cells, results_identical_for_one_and_two_threads) {
   const Mesh mesh = torus(1.0, 0.35, 24, 12);
-  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   const Points P = random_points(50, domain.bbox_min, domain.bbox_max, 9);
   const std::vector<CellMoments> one = clipped_cells(domain, P, ClipMethod::fast, 1);
   const std::vector<CellMoments> two = clipped_cells(domain, P, ClipMethod::fast, 2);

@@ -23,7 +23,7 @@ TEST(local_clip, closed_soups_are_recognised) {
 
 TEST(local_clip, winding_numbers_count_the_pieces_around_a_point) {
   const Mesh two = merged(box(Vec3(0, 0, 0), Vec3(2, 1, 1)), box(Vec3(1, 0, 0), Vec3(3, 1, 1)));
-  const Domain domain = prepare_domain(two.V, two.T);
+  const Domain domain = prepare_domain(two.V, two.T, true);
   ASSERT_TRUE(domain.tree);
   EXPECT_EQ(domain.tree->winding_number(domain.corners, Vec3(0.5, 0.5, 0.5)), 1);
   EXPECT_EQ(domain.tree->winding_number(domain.corners, Vec3(1.5, 0.5, 0.5)), 2);
@@ -33,7 +33,7 @@ TEST(local_clip, winding_numbers_count_the_pieces_around_a_point) {
 }
 
 void expect_methods_agree(const Mesh& mesh, const Points& P, const std::string& what) {
-  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   ASSERT_TRUE(domain.closed) << what;
   const auto local = clipped_cells(domain, P, ClipMethod::local);
   const auto pipeline = clipped_cells(domain, P, ClipMethod::fast);
@@ -58,7 +58,7 @@ TEST(local_clip, equals_the_reference_on_overlapping_pieces_and_cells_inside_the
 
 TEST(local_clip, a_cell_holding_the_whole_soup) {
   const Mesh mesh = l_solid();
-  const Domain domain = prepare_domain(mesh.V, mesh.T);
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   Points P(2, 3);
   P << 1, 1, 0.5, 100, 100, 100;  // the second point's bisector passes far from the solid
   const auto cells = clipped_cells(domain, P, ClipMethod::local);

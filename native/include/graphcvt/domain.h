@@ -20,6 +20,7 @@ struct Domain {
   bool flipped = false;         // the input faced inward and was turned outward
   Vec3 bbox_min, bbox_max;      // bounding box of the vertices that triangles use
   std::vector<std::string> warnings;
+  bool indexed = false;                  // prepared with_tree: `closed` and `tree` are set
   bool closed = false;                   // every edge (by position) is matched by one running the other way
   std::shared_ptr<const SoupTree> tree;  // the triangles' bounding volume hierarchy (closed soups only)
 
@@ -33,7 +34,8 @@ struct Domain {
 // @param[in] V  #V by 3 vertex positions
 // @param[in] T  #T by 3 vertex indices
 // @throws std::invalid_argument naming the problem
-Domain prepare_domain(const Points& V, const Triangles& T);
+// @param[in] with_tree  also check closedness and build the tree that the local clipper needs
+Domain prepare_domain(const Points& V, const Triangles& T, bool with_tree = false);
 
 // Checks the soup: at least one vertex and one triangle, finite coordinates, indices in range.
 // @throws std::invalid_argument naming the problem

@@ -233,10 +233,9 @@ void time_hundred_samples(const Domain& domain, const NormalisedCase& n, const S
   row["fast_ms_100"] = median(time_evaluations(domain, n, hundred, ClipMethod::fast, 1, repeats, true, energy));
 }
 
-// Other clipping paths the library may offer beside fast and reference, by name so that the benchmark builds
-// against any version: "pipeline" (the per-triangle clipper of DESIGN.md) and "local" (cells that touch only the
-// triangles near them). Each one present gets a column.
-const std::vector<std::string> kOtherMethods = {"pipeline", "local"};
+// Other clipping paths beside fast (the local clipper on closed soups) and reference, each with a column:
+// "pipeline", the per-triangle clipper of DESIGN.md.
+const std::vector<std::string> kOtherMethods = {"pipeline"};
 
 std::vector<std::pair<std::string, ClipMethod>> other_methods() {
   std::vector<std::pair<std::string, ClipMethod>> found;
@@ -310,14 +309,14 @@ ordered_json measure_evaluation(const bench::BenchCase& c, const Options& option
   return row;
 }
 
-// Child, part "fit": the whole fit_graph with the local clipper (the fastest; it falls back to the pipeline on
-// open soups), single thread, from the character's own skeleton.
+// Child, part "fit": the whole fit_graph with the fast clipper (local on closed soups, the pipeline on open ones),
+// single thread, from the character's own skeleton.
 ordered_json measure_fit(const bench::BenchCase& c, const Options& options) {
   ordered_json row = describe(c);
   row["fit_rss_before_mib"] = status_mib("VmRSS");
   row["fit_peak_is_fit_only"] = reset_peak_memory();
   FitOptions fit_options;
-  fit_options.method = ClipMethod::local;
+  fit_options.method = ClipMethod::fast;
   fit_options.threads = 1;
   const auto start = Clock::now();
   bool over_budget = false;

@@ -1,4 +1,4 @@
-// graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--gamma G] [--h H] [--h-fraction F] [--method fast|reference]
+// graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--gamma G] [--h H] [--h-fraction F] [--method fast|pipeline|reference]
 //              [--threads N] [--max-iterations N] [--no-links]
 // Fits the skeleton's bones into the mesh and writes the result document (docs/formats.md). Any failure: one line
 // on stderr and a non-zero exit code.
@@ -18,7 +18,7 @@ namespace {
 
 constexpr const char* usage =
     "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--gamma G] [--h H] [--h-fraction F]\n"
-    "                    [--method fast|reference] [--threads N] [--max-iterations N] [--no-links]\n";
+    "                    [--method fast|pipeline|reference] [--threads N] [--max-iterations N] [--no-links]\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -182,7 +182,7 @@ PYBIND11_MODULE(graphcvt, m) {
         Energy energy;
         {
           py::gil_scoped_release release;
-          energy = evaluate_energy(prepare_domain(vertices, triangles, clip == ClipMethod::local), joints, segments,
+          energy = evaluate_energy(prepare_domain(vertices, triangles, clip == ClipMethod::fast), joints, segments,
                                    samples, gamma, clip, threads);
         }
         return py::make_tuple(energy.value, energy.gradient);
@@ -200,7 +200,7 @@ PYBIND11_MODULE(graphcvt, m) {
         std::vector<CellMoments> cells;
         {
           py::gil_scoped_release release;
-          cells = clipped_cells(prepare_domain(vertices, triangles, clip == ClipMethod::local), points, clip, threads);
+          cells = clipped_cells(prepare_domain(vertices, triangles, clip == ClipMethod::fast), points, clip, threads);
         }
         std::vector<double> mass, energy;
         Points centroid(cells.size(), 3);

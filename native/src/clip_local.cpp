@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <climits>
-#include <map>
+#include <cmath>
 
 #include "graphcvt/soup_tree.h"
 
@@ -13,15 +13,17 @@ namespace {
 
 using Scratch = LocalClipScratch;
 
-// Clips triangle t by every bisector plane; integrates what survives and records its cuts and their ends on facet
-// edges. The kept polygon walks a cut exit -> entry; the cap walks it entry -> exit (clip_plane.h).
-void clip_triangle(const Domain& domain, std::size_t t, const Vec3& p, std::size_t bisector_count, Scratch& s,
-                   CellMoments& moments) {
+// Clips triangle t by the bisector planes it may cross (it is inside the others); integrates what survives and records
+// its cuts and their ends on facet edges. The kept polygon walks a cut exit -> entry; the cap walks it entry -> exit
+// (clip_plane.h).
+void clip_triangle(const Domain& domain, std::size_t t, const Vec3& p, const int* planes_to_clip, int plane_count,
+                   Scratch& s, CellMoments& moments) {
   const double* c = &domain.corners[9 * t];
   s.polygon.clear();
   for (int k = 0; k < 3; ++k) s.polygon.add(Eigen::Map<const Vec3>(c + 3 * k), unlabelled);
-  for (std::size_t k = 0; k < bisector_count; ++k) {
-    const Clipped result = clip_labelled(s.polygon, s.planes[k], static_cast<int>(k), s.clipped, s.sides);
+  for (int i = 0; i < plane_count; ++i) {
+    const int k = planes_to_clip[i];
+    const Clipped result = clip_labelled(s.polygon, s.planes[k], k, s.clipped, s.sides);
     if (result == Clipped::emptied) return;
     if (result == Clipped::cut) std::swap(s.polygon, s.clipped);
   }
@@ -43,77 +45,77 @@ void clip_triangle(const Domain& domain, std::size_t t, const Vec3& p, std::size
   }
 }
 
-// The parameter of each crossing on the edge u -> v of `neighbour`, sorted along the edge.
-void crossings_on_edge(const std::vector<Scratch::Crossing>& crossings, int neighbour, const Vec3& u, const Vec3& v,
-                       std::vector<std::pair<double, int>>& out) {
-  out.clear();
-  const Vec3 d = v - u;
-  const double length2 = d.squaredNorm();
-  for (const auto& c : crossings)
-    if (c.neighbour == neighbour) out.emplace_back(length2 > 0 ? (c.point - u).dot(d) / length2 : 0.0, c.step);
-  std::sort(out.begin(), out.end());
-}
-
-using VertexKey = std::array<int, 3>;
-
-VertexKey vertex_key(int plane, const LabelledPolygon& facet, std::size_t i) {
+// The crossings of facet f put on the facet edges they lie on, as (parameter along the edge, step), sorted. The
+// edge is found by position, not by the plane labels: where several planes meet in one line (cocircular samples),
+// rounding decides which of them bounds a facet there, and labels from two clippings need not agree.
+void crossings_on_edges(std::size_t f, Scratch& s) {
+  const LabelledPolygon& facet = s.polytope.facets[f];
   const std::size_t n = facet.vertices.size();
-  VertexKey key{plane, facet.edge_plane[(i + n - 1) % n], facet.edge_plane[i]};
-  std::sort(key.begin(), key.end());
-  return key;
+  auto& edges = s.edge_steps[f];
+  edges.resize(n);
+  for (auto& e : edges) e.clear();
+  for (const auto& c : s.crossings[s.polytope.facet_plane[f]]) {
+    std::size_t best = 0;
+    double best_distance = INFINITY, best_t = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& u = facet.vertices[i];
+      const Vec3 d = facet.vertices[(i + 1) % n] - u;
+      const double length2 = d.squaredNorm();
+      const double t = length2 > 0 ? std::clamp((c.point - u).dot(d) / length2, 0.0, 1.0) : 0.0;
+      const double distance = (u + t * d - c.point).squaredNorm();
+      if (distance < best_distance) best = i, best_distance = distance, best_t = t;
+    }
+    edges[best].emplace_back(best_t, c.step);
+  }
+  for (auto& e : edges) std::sort(e.begin(), e.end());
 }
 
-// w at every vertex of every facet: 0 on the box, else from one ray, carried around each facet by the crossings.
+// w at every vertex of every facet: 0 where a facet meets the box, else from one ray, carried around each facet by
+// the crossings and from facet to facet through shared vertices (matched by position).
 void facet_windings(const Domain& domain, std::size_t bisector_count, Scratch& s) {
   const std::size_t facet_count = s.polytope.facet_plane.size();
-  s.vertex_winding.resize(std::max(s.vertex_winding.size(), facet_count));
-  std::map<VertexKey, int> known;
-  std::vector<bool> walked(facet_count, false);
-  std::vector<std::pair<double, int>> steps;
+  const double tolerance2 = std::pow(1e-9 * domain.bbox_diagonal(), 2);
+  thread_local std::vector<std::pair<Vec3, int>> known;
+  known.clear();
+  auto find = [&](const Vec3& v) -> const int* {
+    for (const auto& [point, w] : known)
+      if ((point - v).squaredNorm() <= tolerance2) return &w;
+    return nullptr;
+  };
   auto is_box = [&](int plane) { return plane >= static_cast<int>(bisector_count); };
-  for (std::size_t f = 0; f < facet_count; ++f) {
-    const LabelledPolygon& facet = s.polytope.facets[f];
-    for (std::size_t i = 0; i < facet.vertices.size(); ++i) {
-      const VertexKey key = vertex_key(s.polytope.facet_plane[f], facet, i);
-      if (is_box(key[2])) known[key] = 0;
-    }
-  }
+  std::vector<bool> walked(facet_count, false);
   std::size_t remaining = facet_count;
   while (remaining > 0) {
     bool progress = false;
     for (std::size_t f = 0; f < facet_count; ++f) {
       if (walked[f]) continue;
       const LabelledPolygon& facet = s.polytope.facets[f];
-      const int plane = s.polytope.facet_plane[f];
       const std::size_t n = facet.vertices.size();
-      std::size_t start = n;
-      for (std::size_t i = 0; i < n && start == n; ++i)
-        if (known.count(vertex_key(plane, facet, i))) start = i;
-      if (start == n) continue;
       std::vector<int>& w = s.vertex_winding[f];
       w.assign(n, 0);
-      w[start] = known[vertex_key(plane, facet, start)];
+      std::size_t start = n;
+      for (std::size_t i = 0; i < n && start == n; ++i)
+        if (is_box(facet.edge_plane[i]) || is_box(facet.edge_plane[(i + n - 1) % n])) start = i;  // w = 0
+      for (std::size_t i = 0; i < n && start == n; ++i)
+        if (const int* known_w = find(facet.vertices[i])) start = i, w[i] = *known_w;
+      if (start == n) continue;
       for (std::size_t step = 0; step + 1 < n; ++step) {
         const std::size_t i = (start + step) % n, j = (i + 1) % n;
-        int next = w[i];
-        if (!is_box(facet.edge_plane[i])) {
-          crossings_on_edge(s.crossings[plane], facet.edge_plane[i], facet.vertices[i], facet.vertices[j], steps);
-          for (const auto& [t, d] : steps) next += d;
-        }
-        w[j] = next;
-        known.emplace(vertex_key(plane, facet, j), next);
+        w[j] = w[i];
+        for (const auto& [t, d] : s.edge_steps[f][i]) w[j] += d;
       }
+      for (std::size_t i = 0; i < n; ++i)
+        if (!find(facet.vertices[i])) known.emplace_back(facet.vertices[i], w[i]);
       walked[f] = true;
       --remaining;
       progress = true;
     }
     if (!progress) {
-      // A cell inside the box that no facet vertex of a walked facet reaches: ask the soup once.
+      // A cell inside the box whose facets reach no known vertex: ask the soup once.
       for (std::size_t f = 0; f < facet_count; ++f)
         if (!walked[f]) {
-          const LabelledPolygon& facet = s.polytope.facets[f];
-          known[vertex_key(s.polytope.facet_plane[f], facet, 0)] =
-              domain.tree->winding_number(domain.corners, facet.vertices[0]);
+          const Vec3& v = s.polytope.facets[f].vertices[0];
+          known.emplace_back(v, domain.tree->winding_number(domain.corners, v));
           break;
         }
     }
@@ -121,24 +123,19 @@ void facet_windings(const Domain& domain, std::size_t bisector_count, Scratch& s
 }
 
 // The facets' part: on each, the cap cuts and the edge pieces where w != 0, as a fan from the facet's first vertex.
-void integrate_facets(const Vec3& p, std::size_t bisector_count, Scratch& s, CellMoments& moments) {
-  std::vector<std::pair<double, int>> steps;
+void integrate_facets(const Vec3& p, Scratch& s, CellMoments& moments) {
   for (std::size_t f = 0; f < s.polytope.facet_plane.size(); ++f) {
     const LabelledPolygon& facet = s.polytope.facets[f];
-    const int plane = s.polytope.facet_plane[f];
     const Vec3& apex = facet.vertices[0];
-    const std::vector<Vec3>& cuts = s.cuts[plane];
+    const std::vector<Vec3>& cuts = s.cuts[s.polytope.facet_plane[f]];
     for (std::size_t c = 0; c + 1 < cuts.size(); c += 2) moments.add_tetrahedron(p, apex, cuts[c], cuts[c + 1]);
     const std::size_t n = facet.vertices.size();
     for (std::size_t i = 0; i < n; ++i) {
-      const int neighbour = facet.edge_plane[i];
-      if (neighbour >= static_cast<int>(bisector_count)) continue;  // on the box, outside the soup: w = 0
       const Vec3& u = facet.vertices[i];
       const Vec3& v = facet.vertices[(i + 1) % n];
-      crossings_on_edge(s.crossings[plane], neighbour, u, v, steps);
       int w = s.vertex_winding[f][i];
       Vec3 from = u;
-      for (const auto& [t, d] : steps) {
+      for (const auto& [t, d] : s.edge_steps[f][i]) {
         const Vec3 to = u + t * (v - u);
         if (w != 0) moments.add_tetrahedron(p, apex, from, to, w);
         w += d;
@@ -185,10 +182,15 @@ CellMoments clip_cell_local(const Domain& domain, const Vec3& p, const std::vect
     return moments;
   }
   // Nodes of the tree wholly inside the cell add their moment sums; the triangles of those crossing it are clipped.
-  domain.tree->visit_cell(s.planes, m, p, moments,
-                          [&](int t) { clip_triangle(domain, static_cast<std::size_t>(t), p, m, s, moments); });
+  domain.tree->visit_cell(s.planes, m, p, moments, [&](int t, const int* planes_to_clip, int plane_count) {
+    clip_triangle(domain, static_cast<std::size_t>(t), p, planes_to_clip, plane_count, s, moments);
+  });
+  const std::size_t facet_count = s.polytope.facet_plane.size();
+  if (s.edge_steps.size() < facet_count) s.edge_steps.resize(facet_count);
+  if (s.vertex_winding.size() < facet_count) s.vertex_winding.resize(facet_count);
+  for (std::size_t f = 0; f < facet_count; ++f) crossings_on_edges(f, s);
   facet_windings(domain, m, s);
-  integrate_facets(p, m, s, moments);
+  integrate_facets(p, s, moments);
   return moments;
 }
 

@@ -14,9 +14,9 @@ namespace graphcvt {
 
 ClipMethod clip_method_from_name(const std::string& name) {
   if (name == "fast") return ClipMethod::fast;
-  if (name == "local") return ClipMethod::local;
+  if (name == "pipeline") return ClipMethod::pipeline;
   if (name == "reference") return ClipMethod::reference;
-  throw std::invalid_argument("unknown clipping method '" + name + "' (use 'fast', 'local' or 'reference')");
+  throw std::invalid_argument("unknown clipping method '" + name + "' (use 'fast', 'pipeline' or 'reference')");
 }
 
 namespace {
@@ -34,8 +34,8 @@ std::vector<BisectorPlane> site_planes(const Points& P, const VoronoiNeighbours&
 
 std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads) {
   if (P.rows() == 0) throw std::invalid_argument("no points to compute cells for");
-  if (method == ClipMethod::local && !domain.indexed)
-    throw std::logic_error("the local clipper needs a domain prepared with its tree (prepare_domain with_tree)");
+  if (method == ClipMethod::fast && !domain.indexed)
+    throw std::logic_error("the fast clipper needs a domain prepared with its tree (prepare_domain with_tree)");
   const VoronoiNeighbours voronoi = voronoi_neighbours(P);
   const int site_count = static_cast<int>(voronoi.site_point.size());
   std::vector<CellMoments> site_cells(site_count);
@@ -55,7 +55,7 @@ std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, Cl
         const std::vector<BisectorPlane> planes = site_planes(P, voronoi, site);
         if (method == ClipMethod::reference)
           site_cells[site] = clip_cell_reference(domain, p, planes);
-        else if (method == ClipMethod::local && domain.tree)
+        else if (method == ClipMethod::fast && domain.tree)
           site_cells[site] = clip_cell_local(domain, p, planes, local_scratch);
         else
           site_cells[site] = clip_cell_fast(domain, p, planes, scratch);

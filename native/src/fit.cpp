@@ -170,7 +170,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const auto [lo, hi] = soup_bounding_box(V, T);
   if (!((hi - lo).norm() > 0)) throw std::invalid_argument("mesh encloses no volume: all its vertices coincide");
   const Normalisation units{0.5 * (lo + hi), 1.0 / (hi - lo).norm()};
-  const Domain domain = prepare_domain(units.apply(V), T, options.method == ClipMethod::local);
+  const Domain domain = prepare_domain(units.apply(V), T, options.method == ClipMethod::fast);
   const double h = options.h > 0 ? options.h * units.scale : options.h_fraction;
 
   std::vector<bool> is_fixed(X.rows(), false);

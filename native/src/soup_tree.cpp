@@ -102,9 +102,11 @@ int SoupTree::build(const std::vector<double>& corners, int begin, int end) {
   return index;
 }
 
-int SoupTree::classify(const Node& node, const std::vector<BisectorPlane>& planes, std::size_t count) {
-  bool inside_all = true;
-  for (std::size_t k = 0; k < count; ++k) {
+bool SoupTree::straddled_planes(const Node& node, const std::vector<BisectorPlane>& planes, std::vector<int>& active,
+                                int first, int size) {
+  const std::size_t mark = active.size();
+  for (int i = first; i < first + size; ++i) {
+    const int k = active[i];
     const Vec3& n = planes[k].normal;
     // The box corners lowest and highest along the plane's normal bound the side of every point of the box.
     double lowest = 0, highest = 0;
@@ -113,10 +115,13 @@ int SoupTree::classify(const Node& node, const std::vector<BisectorPlane>& plane
       lowest += std::min(a, b);
       highest += std::max(a, b);
     }
-    if (lowest - planes[k].offset > 0) return -1;
-    if (highest - planes[k].offset > 0) inside_all = false;
+    if (lowest - planes[k].offset > 0) {
+      active.resize(mark);
+      return false;
+    }
+    if (highest - planes[k].offset > 0) active.push_back(k);
   }
-  return inside_all ? 1 : 0;
+  return true;
 }
 
 namespace {

@@ -45,7 +45,7 @@ TEST(cells, masses_sum_to_the_volume_on_closed_meshes) {
     const Domain domain = prepare_domain(mesh.V, mesh.T, true);
     for (unsigned seed = 1; seed <= 3; ++seed) {
       const Points P = random_points(40, domain.bbox_min, domain.bbox_max, seed);
-      for (ClipMethod method : {ClipMethod::fast, ClipMethod::local, ClipMethod::reference}) {
+      for (ClipMethod method : {ClipMethod::fast, ClipMethod::pipeline, ClipMethod::reference}) {
         const double mass = total_mass(clipped_cells(domain, P, method));
         EXPECT_NEAR(mass, domain.volume, 1e-9 * domain.volume) << name << " seed " << seed;
       }
@@ -82,7 +82,7 @@ TEST(cells, points_on_a_line_in_a_box_give_analytic_slabs) {
 void expect_fast_equals_reference(const Mesh& mesh, const Points& P, const std::string& what) {
   const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   const std::vector<CellMoments> reference = clipped_cells(domain, P, ClipMethod::reference);
-  for (ClipMethod method : {ClipMethod::fast, ClipMethod::local}) {
+  for (ClipMethod method : {ClipMethod::fast, ClipMethod::pipeline}) {
     const std::vector<CellMoments> fast = clipped_cells(domain, P, method);
     const double diagonal = domain.bbox_diagonal();
     // Relative to the whole: a cell's mass against |Omega|, its moment against |Omega| diag, its energy against

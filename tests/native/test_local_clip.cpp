@@ -3,6 +3,7 @@
 
 #include "graphcvt/clipped_cells.h"
 #include "graphcvt/domain.h"
+#include "graphcvt/mesh_io.h"
 #include "graphcvt/soup_tree.h"
 #include "test_meshes.h"
 
@@ -35,8 +36,8 @@ TEST(local_clip, winding_numbers_count_the_pieces_around_a_point) {
 void expect_methods_agree(const Mesh& mesh, const Points& P, const std::string& what) {
   const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   ASSERT_TRUE(domain.closed) << what;
-  const auto local = clipped_cells(domain, P, ClipMethod::local);
-  const auto pipeline = clipped_cells(domain, P, ClipMethod::fast);
+  const auto local = clipped_cells(domain, P, ClipMethod::fast);
+  const auto pipeline = clipped_cells(domain, P, ClipMethod::pipeline);
   const auto reference = clipped_cells(domain, P, ClipMethod::reference);
   const double d = domain.bbox_diagonal();
   for (Eigen::Index k = 0; k < P.rows(); ++k) {
@@ -56,12 +57,32 @@ TEST(local_clip, equals_the_reference_on_overlapping_pieces_and_cells_inside_the
                        "torus");
 }
 
+// Four coplanar, cocircular samples (an isosceles trapezoid, as a symmetric metarig's spine and pelvis give): three
+// bisector planes meet in one line, where rounding decides which of them bounds each facet. Found in the Rigify
+// test: matching crossings to facet edges by plane label lost some, and the masses no longer summed to |Omega|.
+TEST(local_clip, cocircular_samples_where_three_planes_meet_in_a_line) {
+  Points P(4, 3);
+  P << 0.2, 0.0, 0.1, -0.2, 0.0, 0.1, 0.4, 0.3, 0.1, -0.4, 0.3, 0.1;
+  expect_methods_agree(box(Vec3(-1, -1, -1), Vec3(1, 1, 1)), P, "box");
+  expect_methods_agree(torus(0.5, 0.3, 24, 12), P, "torus");
+  // The configuration as the Rigify test met it: a metarig's spine and pelvis samples in the bundled character.
+  const MeshFile human = read_mesh(std::string(GRAPHCVT_SOURCE_DIR) + "/tests/data/Male_Casual.obj");
+  Points spine(4, 3);
+  spine << 0.07988864183425902, 0.02811411271492641, 2.523764530817668, 0.15977728366851807, -0.006776029864946999,
+      2.574387868245443, -0.07988864183425902, 0.02811411271492641, 2.523764530817668, -0.15977728366851807,
+      -0.006776029864946999, 2.574387868245443;
+  expect_methods_agree({human.V, human.T}, spine, "bundled human");
+  Points tilted = P;
+  tilted.col(2) += 0.4 * tilted.col(1);  // the same trapezoid in a tilted plane
+  expect_methods_agree(torus(0.5, 0.3, 24, 12), tilted, "tilted");
+}
+
 TEST(local_clip, a_cell_holding_the_whole_soup) {
   const Mesh mesh = l_solid();
   const Domain domain = prepare_domain(mesh.V, mesh.T, true);
   Points P(2, 3);
   P << 1, 1, 0.5, 100, 100, 100;  // the second point's bisector passes far from the solid
-  const auto cells = clipped_cells(domain, P, ClipMethod::local);
+  const auto cells = clipped_cells(domain, P, ClipMethod::fast);
   EXPECT_NEAR(cells[0].mass, 3.0, 1e-12);
   EXPECT_NEAR(cells[1].mass, 0.0, 1e-12);
 }

@@ -42,12 +42,12 @@ def test_all_clipping_methods_agree_on_the_bundled_character(character):
     V, T = read_obj(character[0])
     P = np.random.default_rng(5).uniform(V.min(0), V.max(0), size=(40, 3))
     reference = graphcvt.cells(V, T, P, method="reference")
-    for method in ("fast", "local"):
+    for method in ("fast", "pipeline"):
         cells = graphcvt.cells(V, T, P, method=method)
         np.testing.assert_allclose(cells["mass"], reference["mass"], rtol=0, atol=1e-9 * reference["mass"].sum())
         np.testing.assert_allclose(cells["energy"], reference["energy"], rtol=0, atol=1e-9 * reference["energy"].sum())
     edge, lam = graphcvt.sample(P[:3], np.array([[0, 1], [1, 2]]), 0.2)
-    F_local, g_local = graphcvt.energy(V, T, P[:3], np.array([[0, 1], [1, 2]]), edge, lam, method="local")
+    F_local, g_local = graphcvt.energy(V, T, P[:3], np.array([[0, 1], [1, 2]]), edge, lam, method="pipeline")
     F_ref, g_ref = graphcvt.energy(V, T, P[:3], np.array([[0, 1], [1, 2]]), edge, lam, method="reference")
     assert F_local == pytest.approx(F_ref, rel=1e-9)
     np.testing.assert_allclose(g_local, g_ref, rtol=0, atol=1e-9 * np.abs(g_ref).max())

@@ -21,7 +21,7 @@ namespace graphcvt {
 
 struct LocalClipScratch {
   struct Crossing {
-    int neighbour;  // the plane of the facet edge the cut ends on
+    int neighbour;  // the plane the cut ends on (informative: edges are matched by position)
     Vec3 point;
     int step;  // +1 where a cut leaves the facet's inside region onto the edge, -1 where one starts
   };
@@ -32,6 +32,7 @@ struct LocalClipScratch {
   std::vector<std::vector<Vec3>> cuts;           // per plane: (entry, exit) pairs of the cap
   std::vector<std::vector<Crossing>> crossings;  // per plane
   std::vector<std::vector<int>> vertex_winding;  // per facet, per vertex
+  std::vector<std::vector<std::vector<std::pair<double, int>>>> edge_steps;  // per facet, per edge: (t, step)
 };
 
 CellMoments clip_cell_local(const Domain& domain, const Vec3& p, const std::vector<BisectorPlane>& planes,

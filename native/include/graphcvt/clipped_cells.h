@@ -9,10 +9,10 @@
 
 namespace graphcvt {
 
-// fast: clip_fast, the per-triangle pipeline; local: clip_local for a closed soup (clip_fast otherwise), which
-// touches only the triangles near each cell; reference: the paper's whole-soup clipping. All three give the same
-// cells (tested to 1e-9).
-enum class ClipMethod { fast, local, reference };
+// fast: clip_local for a closed soup, which touches only the triangles near each cell, and clip_fast otherwise;
+// pipeline: always clip_fast, the per-triangle pipeline; reference: the paper's whole-soup clipping. All three give
+// the same cells (tested to 1e-9).
+enum class ClipMethod { fast, pipeline, reference };
 
 // @throws std::invalid_argument for an unknown name
 ClipMethod clip_method_from_name(const std::string& name);

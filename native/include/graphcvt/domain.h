@@ -34,8 +34,9 @@ struct Domain {
 // @param[in] V  #V by 3 vertex positions
 // @param[in] T  #T by 3 vertex indices
 // @throws std::invalid_argument naming the problem
-// @param[in] with_tree  also check closedness and build the tree that the local clipper needs
-Domain prepare_domain(const Points& V, const Triangles& T, bool with_tree = false);
+// @param[in] with_tree  also check closedness and build the tree that the fast (local) clipper needs; only
+//                       the pipeline and reference methods can do without
+Domain prepare_domain(const Points& V, const Triangles& T, bool with_tree = true);
 
 // Checks the soup: at least one vertex and one triangle, finite coordinates, indices in range.
 // @throws std::invalid_argument naming the problem

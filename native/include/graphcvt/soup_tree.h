@@ -34,8 +34,8 @@ class SoupTree {
   explicit SoupTree(const std::vector<double>& corners);
 
   // For the cell of p bounded by planes[0..count): adds the moments of every node wholly inside it and calls
-  // `crossing(t)` for each triangle of the nodes that cross one of its planes. Nodes wholly outside one plane are
-  // skipped.
+  // `crossing(t, planes_to_clip, n)` for each triangle of the nodes that cross some of its planes, with the indices
+  // of those planes (nearest first; the triangle is inside the others). Nodes wholly outside one plane are skipped.
   template <typename Crossing>
   void visit_cell(const std::vector<BisectorPlane>& planes, std::size_t count, const Vec3& p, CellMoments& inside,
                   Crossing&& crossing) const;
@@ -53,8 +53,10 @@ class SoupTree {
     MomentSums sums;
   };
   int build(const std::vector<double>& corners, int begin, int end);
-  // -1: the box is wholly outside a plane; 1: wholly inside all; 0: crossing.
-  static int classify(const Node& node, const std::vector<BisectorPlane>& planes, std::size_t count);
+  // Appends to `active` the planes among active[first, first + size) that the node's box straddles; false if the
+  // box is wholly outside one of them.
+  static bool straddled_planes(const Node& node, const std::vector<BisectorPlane>& planes, std::vector<int>& active,
+                               int first, int size);
 
   std::vector<int> order_;  // triangle indices, grouped by node
   std::vector<Node> nodes_;
@@ -63,19 +65,30 @@ class SoupTree {
 template <typename Crossing>
 void SoupTree::visit_cell(const std::vector<BisectorPlane>& planes, std::size_t count, const Vec3& p,
                           CellMoments& inside, Crossing&& crossing) const {
-  std::vector<int> stack = {0};
+  // Each stacked node carries the planes its parent straddles (a range of `active`): the others hold the parent's
+  // box, and so the node's, wholly inside, and need no test further down.
+  struct Entry {
+    int node, first, size;
+  };
+  thread_local std::vector<int> active;
+  thread_local std::vector<Entry> stack;
+  active.resize(count);
+  for (std::size_t k = 0; k < count; ++k) active[k] = static_cast<int>(k);
+  stack.assign(1, Entry{0, 0, static_cast<int>(count)});
   while (!stack.empty()) {
-    const Node& node = nodes_[stack.back()];
+    const Entry entry = stack.back();
     stack.pop_back();
-    const int side = classify(node, planes, count);
-    if (side < 0) continue;
-    if (side > 0) {
+    const Node& node = nodes_[entry.node];
+    const int first = static_cast<int>(active.size());
+    if (!straddled_planes(node, planes, active, entry.first, entry.size)) continue;  // wholly outside one plane
+    const int size = static_cast<int>(active.size()) - first;
+    if (size == 0) {
       node.sums.add_to(p, inside);
     } else if (node.left < 0) {
-      for (int i = node.begin; i < node.end; ++i) crossing(order_[i]);
+      for (int i = node.begin; i < node.end; ++i) crossing(order_[i], &active[first], size);
     } else {
-      stack.push_back(node.right);
-      stack.push_back(node.left);
+      stack.push_back({node.right, first, size});
+      stack.push_back({node.left, first, size});
     }
   }
 }

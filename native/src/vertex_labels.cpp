@@ -4,6 +4,11 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+
+#include <numeric>
 #include <stdexcept>
 #include <utility>
 
@@ -29,11 +34,19 @@ std::vector<int> nearest_sample(const Points& V, const Points& samples) {
     hint = delaunay.insert(p, hint);
     if (delaunay.number_of_vertices() > before) hint->info() = static_cast<int>(k);
   }
-  // The nearest sample is the one whose Voronoi cell holds the vertex; walking from the last answer is fast
-  // because mesh vertices come in spatially coherent order.
+  // The nearest sample is the one whose Voronoi cell holds the vertex. Visiting the vertices along a space-filling
+  // curve (CGAL's spatial sort) keeps each walk from the last answer short, whatever the mesh's own order.
+  std::vector<Delaunay::Point> points;
+  points.reserve(V.rows());
+  for (Eigen::Index i = 0; i < V.rows(); ++i) points.emplace_back(V(i, 0), V(i, 1), V(i, 2));
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  using Traits = CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::Pointer_property_map<Delaunay::Point>::const_type>;
+  const std::vector<Delaunay::Point>& const_points = points;
+  CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(const_points)));
   std::vector<int> labels(V.rows());
-  for (Eigen::Index i = 0; i < V.rows(); ++i) {
-    hint = delaunay.nearest_vertex(Delaunay::Point(V(i, 0), V(i, 1), V(i, 2)), hint->cell());
+  for (std::size_t i : order) {
+    hint = delaunay.nearest_vertex(points[i], hint->cell());
     labels[i] = hint->info();
   }
   return labels;

@@ -40,8 +40,6 @@ void cell_polytope(const std::vector<BisectorPlane>& planes, std::size_t bisecto
   const double diagonal = (box_hi - box_lo).norm();
 
   polytope.facet_plane.clear();
-  polytope.lo = Vec3::Constant(INFINITY);
-  polytope.hi = Vec3::Constant(-INFINITY);
   std::size_t used = 0;
   for (std::size_t k = 0; k < bisector_count; ++k) {
     if (polytope.facets.size() <= used) polytope.facets.emplace_back();
@@ -56,22 +54,7 @@ void cell_polytope(const std::vector<BisectorPlane>& planes, std::size_t bisecto
     }
     if (empty || facet.vertices.size() < 3) continue;
     polytope.facet_plane.push_back(static_cast<int>(k));
-    for (const Vec3& v : facet.vertices) {
-      polytope.lo = polytope.lo.cwiseMin(v);
-      polytope.hi = polytope.hi.cwiseMax(v);
-    }
     ++used;
-  }
-  // Box corners inside the cell are vertices of the polytope too.
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 c(corner & 1 ? box_hi[0] : box_lo[0], corner & 2 ? box_hi[1] : box_lo[1],
-                 corner & 4 ? box_hi[2] : box_lo[2]);
-    bool inside = true;
-    for (std::size_t k = 0; k < bisector_count && inside; ++k) inside = planes[k].side(c) <= 0;
-    if (inside) {
-      polytope.lo = polytope.lo.cwiseMin(c);
-      polytope.hi = polytope.hi.cwiseMax(c);
-    }
   }
 }
 

@@ -40,8 +40,8 @@ void clip_triangle(const Domain& domain, std::size_t t, const Vec3& p, const int
     s.cuts[k].push_back(entry);
     s.cuts[k].push_back(exit);
     // Walking facet k's edge counter-clockwise: past a cap's exit the region is inside, past its entry outside.
-    if (label[previous] != unlabelled) s.crossings[k].push_back({label[previous], exit, +1});
-    if (label[next] != unlabelled) s.crossings[k].push_back({label[next], entry, -1});
+    if (label[previous] != unlabelled) s.crossings[k].push_back({exit, +1});
+    if (label[next] != unlabelled) s.crossings[k].push_back({entry, -1});
   }
 }
 

@@ -21,7 +21,6 @@ namespace graphcvt {
 
 struct LocalClipScratch {
   struct Crossing {
-    int neighbour;  // the plane the cut ends on (informative: edges are matched by position)
     Vec3 point;
     int step;  // +1 where a cut leaves the facet's inside region onto the edge, -1 where one starts
   };

@@ -49,12 +49,29 @@ Vec3 corner_point(const std::vector<double>& corners, int t, int c) {
 
 }  // namespace
 
-SoupTree::SoupTree(const std::vector<double>& corners) {
+SoupTree::SoupTree(std::vector<double>& corners) {
   const int count = static_cast<int>(corners.size() / 9);
   order_.resize(count);
   std::iota(order_.begin(), order_.end(), 0);
   nodes_.reserve(2 * (count / leaf_size + 1));
   build(corners, 0, count);
+  // Move triangle order_[i] to slot i, cycle by cycle, so that no second copy of the corners is needed.
+  std::vector<bool> placed(count, false);
+  for (int start = 0; start < count; ++start) {
+    if (placed[start]) continue;
+    std::array<double, 9> first;
+    std::copy_n(&corners[9 * static_cast<std::size_t>(start)], 9, first.begin());
+    int slot = start;
+    while (order_[slot] != start) {
+      std::copy_n(&corners[9 * static_cast<std::size_t>(order_[slot])], 9,
+                  &corners[9 * static_cast<std::size_t>(slot)]);
+      placed[slot] = true;
+      slot = order_[slot];
+    }
+    std::copy_n(first.begin(), 9, &corners[9 * static_cast<std::size_t>(slot)]);
+    placed[slot] = true;
+  }
+  order_ = {};
 }
 
 // Median split along the longest side of the centroids' box; a node's sums are its children's.
@@ -166,8 +183,7 @@ int SoupTree::winding_number(const std::vector<double>& corners, const Vec3& y) 
         continue;
       }
       for (int i = node.begin; i < node.end && !grazing; ++i) {
-        const Vec3 a = corner_point(corners, order_[i], 0), b = corner_point(corners, order_[i], 1),
-                   c = corner_point(corners, order_[i], 2);
+        const Vec3 a = corner_point(corners, i, 0), b = corner_point(corners, i, 1), c = corner_point(corners, i, 2);
         const Vec3 n = (b - a).cross(c - a);
         const double along = n.dot(d);
         if (along == 0 || n.dot(a - y) / along <= 0) continue;  // parallel, or the plane is behind y

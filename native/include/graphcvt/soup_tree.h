@@ -29,9 +29,10 @@ struct MomentSums {
 
 class SoupTree {
  public:
-  // @param[in] corners  #T*9 triangle corners, outward orientation (Domain::corners); the queries take the same
-  // array again, so that the tree holds no reference into the Domain that owns both.
-  explicit SoupTree(const std::vector<double>& corners);
+  // @param[in,out] corners  #T*9 triangle corners, outward orientation (Domain::corners), reordered so that each
+  // node's triangles are contiguous (a cell's triangles are then read from memory in runs, not scattered); the
+  // queries take the same array again, so that the tree holds no reference into the Domain that owns both.
+  explicit SoupTree(std::vector<double>& corners);
 
   // For the cell of p bounded by planes[0..count): adds the moments of every node wholly inside it and calls
   // `crossing(t, planes_to_clip, n)` for each triangle of the nodes that cross some of its planes, with the indices
@@ -49,7 +50,7 @@ class SoupTree {
   struct Node {
     Vec3 lo, hi;
     int left = -1, right = -1;  // children, or -1 for a leaf
-    int begin = 0, end = 0;     // range in order_
+    int begin = 0, end = 0;     // range of triangles in the reordered corners
     MomentSums sums;
   };
   int build(const std::vector<double>& corners, int begin, int end);
@@ -58,7 +59,7 @@ class SoupTree {
   static bool straddled_planes(const Node& node, const std::vector<BisectorPlane>& planes, std::vector<int>& active,
                                int first, int size);
 
-  std::vector<int> order_;  // triangle indices, grouped by node
+  std::vector<int> order_;  // while building: triangle indices, grouped by node
   std::vector<Node> nodes_;
 };
 
@@ -85,7 +86,7 @@ void SoupTree::visit_cell(const std::vector<BisectorPlane>& planes, std::size_t 
     if (size == 0) {
       node.sums.add_to(p, inside);
     } else if (node.left < 0) {
-      for (int i = node.begin; i < node.end; ++i) crossing(order_[i], &active[first], size);
+      for (int i = node.begin; i < node.end; ++i) crossing(i, &active[first], size);
     } else {
       stack.push_back({node.right, first, size});
       stack.push_back({node.left, first, size});

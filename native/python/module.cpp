@@ -99,6 +99,21 @@ struct ProgressBridge {
   }
 };
 
+// Runs `work` with the GIL released and the Python progress callback wired into options; raises again what the
+// callback raised.
+template <typename Work>
+auto run_released(std::optional<py::function> progress, FitOptions& options, Work work) {
+  ProgressBridge bridge{std::move(progress), {}};
+  options.progress = bridge.native();
+  decltype(work()) result;
+  {
+    py::gil_scoped_release release;
+    result = work();
+  }
+  bridge.rethrow();
+  return result;
+}
+
 FitOptions fit_options(double gamma, bool keep_rest_shape, bool align, bool move_joints, std::optional<double> h,
                        double h_fraction, int max_iterations, int max_rounds, const std::string& method, int threads) {
   FitOptions options;
@@ -250,15 +265,8 @@ PYBIND11_MODULE(graphcvt, m) {
         FitOptions options = fit_options(gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations,
                                          max_rounds, method, threads);
         if (fixed) options.fixed_joints = *fixed;
-        ProgressBridge bridge{progress, {}};
-        options.progress = bridge.native();
-        FitResult result;
-        {
-          py::gil_scoped_release release;
-          result = fit_graph(vertices, triangles, joints, segments, options);
-        }
-        bridge.rethrow();
-        return result;
+        return run_released(progress, options,
+                            [&] { return fit_graph(vertices, triangles, joints, segments, options); });
       },
       py::arg("V"), py::arg("T"), py::arg("X"), py::arg("E"), py::arg("gamma") = 0.02,
       py::arg("keep_rest_shape") = false, py::arg("align") = false, py::arg("move_joints") = true,
@@ -280,14 +288,8 @@ PYBIND11_MODULE(graphcvt, m) {
                                          max_rounds, method, threads);
         SkeletonOptions skeleton_options;
         skeleton_options.link_unconnected = link_unconnected;
-        ProgressBridge bridge{progress, {}};
-        options.progress = bridge.native();
-        BoneFitResult result;
-        {
-          py::gil_scoped_release release;
-          result = fit_bones(vertices, triangles, bones, options, skeleton_options);
-        }
-        bridge.rethrow();
+        const BoneFitResult result = run_released(
+            progress, options, [&] { return fit_bones(vertices, triangles, bones, options, skeleton_options); });
         py::dict out, placed;
         for (std::size_t b = 0; b < result.names.size(); ++b)
           placed[py::str(result.names[b])] =

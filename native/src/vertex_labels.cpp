@@ -1,9 +1,5 @@
 #include "graphcvt/vertex_labels.h"
 
-#include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
-
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
@@ -12,14 +8,14 @@
 #include <stdexcept>
 #include <utility>
 
+#include "delaunay.h"
+
 namespace graphcvt {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<int, Kernel>;
-using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase>;
-using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
+using delaunay::Delaunay;
+using delaunay::Kernel;
 
 }  // namespace
 

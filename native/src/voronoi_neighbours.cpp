@@ -1,9 +1,5 @@
 #include "graphcvt/voronoi_neighbours.h"
 
-#include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
-
 #include <algorithm>
 #include <array>
 #include <iterator>
@@ -12,14 +8,14 @@
 #include <string>
 #include <utility>
 
+#include "delaunay.h"
+
 namespace graphcvt {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<int, Kernel>;
-using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase>;
-using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
+using delaunay::Delaunay;
+using delaunay::Kernel;
 
 // Groups exactly coincident points into sites; CGAL would silently keep only one of them.
 void group_coincident_points(const Points& P, VoronoiNeighbours& voronoi) {

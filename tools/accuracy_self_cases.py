@@ -20,18 +20,6 @@ sys.path.insert(0, str(REPO / "build" / "python"))
 import graphcvt  # noqa: E402
 
 
-def read_obj(path):
-    V, T = [], []
-    for line in open(path):
-        p = line.split()
-        if p and p[0] == "v":
-            V.append([float(x) for x in p[1:4]])
-        elif p and p[0] == "f":
-            idx = [int(x.split("/")[0]) - 1 for x in p[1:]]
-            T += [[idx[0], idx[k], idx[k + 1]] for k in range(1, len(idx) - 1)]
-    return np.array(V), np.array(T)
-
-
 def artist_bones(path):
     d = json.loads(path.read_text())
     joints = d["joints"]
@@ -86,7 +74,7 @@ def main():
     names = args.names or sorted(p.stem for p in args.data.glob("*.obj"))
     starts, ends = [], []
     for name in names:
-        V, T = read_obj(args.data / f"{name}.obj")
+        V, T = graphcvt.read_mesh(str(args.data / f"{name}.obj"))
         truth, weighted = artist_bones(args.data / f"{name}.json")
         start = [dict(b) for b in truth]
         hang_floating_bones(start)

@@ -19,6 +19,7 @@
 #include "graphcvt/fit.h"
 #include "graphcvt/fit_bones.h"
 #include "graphcvt/graph.h"
+#include "graphcvt/mesh_io.h"
 #include "graphcvt/sampling.h"
 
 namespace py = pybind11;
@@ -170,6 +171,16 @@ std::vector<Bone> to_bones(const py::list& list) {
 
 PYBIND11_MODULE(graphcvt, m) {
   m.doc() = "Regularised segment CVT (Lu, Levy, Wang): fit a graph or an armature into a triangle soup";
+
+  m.def(
+      "read_mesh",
+      [](const std::string& path) {
+        const MeshFile mesh = read_mesh(path);
+        return py::make_tuple(mesh.V, mesh.T);
+      },
+      py::arg("path"),
+      "Reads OBJ, OFF, PLY or STL with CGAL's polygon-soup reader: returns (V float64 (n, 3), T int32 (m, 3)), "
+      "polygons split into fans.");
 
   m.def(
       "sample",

@@ -26,20 +26,17 @@ def test_fast_equals_reference_on_random_points(slab):
     assert fast["mass"].sum() == pytest.approx(2 * 0.6 * 0.6, rel=1e-9)
 
 
-def read_obj(path):
-    V, T = [], []
-    for line in open(path):
-        p = line.split()
-        if p and p[0] == "v":
-            V.append([float(x) for x in p[1:4]])
-        elif p and p[0] == "f":
-            idx = [int(x.split("/")[0]) - 1 for x in p[1:]]
-            T += [[idx[0], idx[k], idx[k + 1]] for k in range(1, len(idx) - 1)]
-    return np.array(V), np.array(T)
+def test_read_mesh_gives_the_bundled_characters_counts(character):
+    V, T = graphcvt.read_mesh(str(character[0]))
+    stats = __import__("json").loads(character[1].read_text())["stats"]
+    assert V.shape == (stats["vertices"], 3) and T.shape == (stats["triangles"], 3)
+    assert T.min() >= 0 and T.max() < V.shape[0]
+    with pytest.raises(RuntimeError, match="does not exist"):
+        graphcvt.read_mesh(str(character[0]) + ".missing.obj")
 
 
 def test_all_clipping_methods_agree_on_the_bundled_character(character):
-    V, T = read_obj(character[0])
+    V, T = graphcvt.read_mesh(str(character[0]))
     P = np.random.default_rng(5).uniform(V.min(0), V.max(0), size=(40, 3))
     reference = graphcvt.cells(V, T, P, method="reference")
     for method in ("fast", "pipeline"):

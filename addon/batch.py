@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Headless fitting, with the add-on's own pipeline:
 
-    blender --background FILE.blend --python batch.py -- --armature NAME [--mesh NAME ...] [--gamma G]
+    blender --background FILE.blend --python batch.py -- --armature NAME [--mesh NAME ...] [--model M] [--gamma G]
             [--output OUT.blend] [--report REPORT.json]
     blender --background FILE.blend --python batch.py -- --all [...]
 
@@ -38,7 +38,11 @@ def parse_arguments(argv):
     which.add_argument("--all", action="store_true", help="fit every armature to the meshes it deforms or parents")
     parser.add_argument("--mesh", action="append", default=[], metavar="NAME",
                         help="a mesh object to fit into (repeat for several); default: the armature's meshes")
-    parser.add_argument("--gamma", type=float, default=0.02, help="regularisation weight (default 0.02)")
+    parser.add_argument("--model", choices=("centring", "paper"), default="centring",
+                        help="centring: centre the bones keeping the rig's shape (default); paper: the CVT energy")
+    parser.add_argument("--pose-weight", type=float, default=0.0,
+                        help="centring: how firmly the rig keeps its pose as a whole (default 0: limbs may turn)")
+    parser.add_argument("--gamma", type=float, default=0.02, help="paper: regularisation weight (default 0.02)")
     parser.add_argument("--keep-shape", action="store_true",
                         help="regularise towards the rig's own angles at its joints")
     parser.add_argument("--sampling", type=float, default=0.02,
@@ -55,6 +59,8 @@ def parse_arguments(argv):
     arguments = parser.parse_args(argv)
     if arguments.all and arguments.mesh:
         parser.error("--mesh goes with --armature, not with --all")
+    if not arguments.pose_weight >= 0:
+        parser.error(f"--pose-weight must be >= 0, not {arguments.pose_weight}")
     if not arguments.gamma >= 0:
         parser.error(f"--gamma must be >= 0, not {arguments.gamma}")
     if not 0 < arguments.sampling <= 0.5:
@@ -123,7 +129,7 @@ def main(argv):
     pipeline = import_module(".blender.pipeline", package.__name__)
     options_module = import_module(".core.options", package.__name__)
     options = options_module.FitOptions(
-        gamma=arguments.gamma, keep_shape=arguments.keep_shape, sampling=arguments.sampling,
+        model=arguments.model.upper(), pose_weight=arguments.pose_weight, gamma=arguments.gamma, keep_shape=arguments.keep_shape, sampling=arguments.sampling,
         bones=arguments.bones.upper(), write_groups=not arguments.no_groups, group_prefix=arguments.group_prefix, bind=not arguments.no_bind,
         keep_other_groups=not arguments.drop_other_groups)
     context = bpy.context

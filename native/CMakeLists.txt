@@ -15,6 +15,8 @@ add_library(graphcvt SHARED
   src/regularisation.cpp
   src/energy.cpp
   src/joint_parametrisation.cpp
+  src/rigid_shape.cpp
+  src/centring_fit.cpp
   src/fit.cpp
   src/vertex_labels.cpp
   src/skeleton.cpp

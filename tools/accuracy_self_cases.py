@@ -68,6 +68,11 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--gamma", type=float, default=0.02)
     parser.add_argument("--keep-shape", action="store_true")
+    parser.add_argument("--model", default="paper", choices=["paper", "centring"])
+    parser.add_argument("--shape-weight", type=float, default=30.0)
+    parser.add_argument("--axial-weight", type=float, default=0.2)
+    parser.add_argument("--pose-weight", type=float, default=1.0)
+    parser.add_argument("--max-iterations", type=int, default=200)
     parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
     parser.add_argument("names", nargs="*")
     args = parser.parse_args()
@@ -83,7 +88,9 @@ def main():
         heads = lambda placed: np.mean([np.linalg.norm(np.subtract(placed[t["name"]], t["head"])) / diagonal
                                         for t, w in zip(truth, weighted) if w])
         before = heads({b["name"]: b["head"] for b in start})
-        r = graphcvt.fit_bones(V, T, start, gamma=args.gamma, keep_rest_shape=args.keep_shape, threads=1)
+        r = graphcvt.fit_bones(V, T, start, gamma=args.gamma, keep_rest_shape=args.keep_shape, threads=1,
+                               model=args.model, shape_weight=args.shape_weight, axial_weight=args.axial_weight, pose_weight=args.pose_weight,
+                               max_iterations=args.max_iterations)
         after = heads({n: head for n, (head, tail) in r["bones"].items()})
         starts.append(before)
         ends.append(after)

@@ -5,10 +5,10 @@
             [--character tests/data/Male_Casual.fbx] [--rig metarig|own]
 
 --rig metarig (default): Rigify's basic human metarig, scaled to the character's height, is fitted into the mesh
-(groups named DEF-...), Rigify generates the control rig, and the mesh is bound to it. Both rigs are fitted as templates
-(blender_scene.TEMPLATE_OPTIONS: Keep Rig Shape, gamma 0.2).
+(groups named DEF-...), Rigify generates the control rig, and the mesh is bound to it; the fit uses the add-on's
+defaults (the centring fit, Keep Pose 0, so that the metarig's lowered arms turn into the character's).
 --rig own: the character's own skeleton, scaled 0.8 and shifted, is fitted back (its bones that carry weight; the
-others follow them); the report gives the mean joint error before and after against the file's own rig.
+others follow them); the report gives the mean joint error before and after against the file's own rig (blender_scene.REFIT_OPTIONS).
 
 Writes OUT/fitted.blend, OUT/report.json and OUT/fitted.png (mesh and fitted bones, front and side), and the
 packaged add-on it ran (OUT/addon, made by tools/build_addon.py from the build). The scene set-up is the Blender
@@ -101,13 +101,13 @@ def main():
     if arguments.rig == "metarig":
         addon_utils.enable("rigify", default_set=True)
         armature, body = bs.human_with_metarig(arguments.character)
-        options = addon.core.options.FitOptions(bones="SELECTED", group_prefix="DEF-", bind=False, **bs.TEMPLATE_OPTIONS)
+        options = addon.core.options.FitOptions(bones="SELECTED", group_prefix="DEF-", bind=False)
         reference = None
     else:
         armature, meshes, reference, _ = bs.displaced_character(arguments.character)
         body = meshes[0]
         report["mean_joint_error_before"] = bs.mean_joint_error(bs.world_ends(armature, reference), reference)
-        options = addon.core.options.FitOptions(bones="SELECTED", **bs.TEMPLATE_OPTIONS)
+        options = addon.core.options.FitOptions(bones="SELECTED", **bs.REFIT_OPTIONS)
     report["options"] = asdict(options)
     entry, line = addon.blender.pipeline.fit(bpy.context, armature, [body], options)
     print(f"demo: {line}")

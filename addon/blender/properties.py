@@ -12,6 +12,17 @@ _defaults = FitOptions()
 def fit_properties():
     """Annotations for a class that holds the options of core.options.FitOptions (same names)."""
     return {
+        "model": EnumProperty(
+            name="Method", default=_defaults.model,
+            items=(("CENTRING", "Centre, Keep Shape",
+                    "Centre the bones in the mesh's cross-sections; the armature keeps its proportions and may turn "
+                    "at its joints"),
+                   ("PAPER", "CVT Energy",
+                    "Minimise the paper's segment CVT energy with its regularisation (Gamma, Keep Rig Shape)"))),
+        "pose_weight": FloatProperty(
+            name="Keep Pose", default=_defaults.pose_weight, min=0.0, soft_max=10.0, step=10, precision=2,
+            description="How firmly the armature keeps its pose as a whole: 0 lets its limbs turn to meet the mesh "
+                        "(a template such as a metarig); 1 for a rig that already stands as the character does"),
         "gamma": FloatProperty(
             name="Gamma", default=_defaults.gamma, min=0.0, soft_max=0.2, step=0.1, precision=3,
             description="Weight of the regularisation that keeps each joint near the mean of its neighbours"),
@@ -50,6 +61,8 @@ class CVTFitSettings(bpy.types.PropertyGroup):
 
 
 _GROUP_OPTIONS = {"group_prefix", "keep_other_groups"}  # only mean something when groups are written
+_PAPER_OPTIONS = {"gamma", "keep_shape"}  # only mean something for the paper's energy
+_CENTRING_OPTIONS = {"pose_weight"}  # only for the centring fit
 
 
 def draw_options(layout, owner):
@@ -58,4 +71,6 @@ def draw_options(layout, owner):
     for name in FitOptions.names():
         row = layout.row()
         row.prop(owner, name)
-        row.enabled = owner.write_groups or name not in _GROUP_OPTIONS
+        row.enabled = (owner.write_groups or name not in _GROUP_OPTIONS) and \
+            (owner.model == 'PAPER' or name not in _PAPER_OPTIONS) and \
+            (owner.model == 'CENTRING' or name not in _CENTRING_OPTIONS)

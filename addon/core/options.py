@@ -4,13 +4,16 @@
 from dataclasses import dataclass, fields
 
 BONE_CHOICES = ("DEFORM", "SELECTED")
+MODEL_CHOICES = ("CENTRING", "PAPER")  # graphcvt.fit_bones' model, upper case as Blender enums are
 MAX_ROUNDS = 8            # re-sampling rounds (paper 4.1), fit_bones' default
 MAX_ITERATIONS = 200      # L-BFGS iterations per round, fit_bones' default
 
 
 @dataclass
 class FitOptions:
-    gamma: float = 0.02            # regularisation weight (paper Eq. 6)
+    model: str = "CENTRING"        # CENTRING: centre the bones, keep the rig's shape; PAPER: the paper's energy
+    pose_weight: float = 0.0       # CENTRING: how firmly the armature keeps its pose as a whole (0: limbs may turn)
+    gamma: float = 0.02            # PAPER: regularisation weight (paper Eq. 6)
     keep_shape: bool = False       # regularise towards the rig's own joint angles (keep_rest_shape, docs/math.md)
     sampling: float = 0.02         # sampling interval h as a fraction of the bbox diagonal (paper 4.1)
     bones: str = "DEFORM"          # DEFORM: every deform bone; SELECTED: the selected deform bones
@@ -30,6 +33,6 @@ class FitOptions:
 
     def engine_arguments(self):
         """Keyword arguments of graphcvt.fit_bones that these options set."""
-        return {"gamma": float(self.gamma), "keep_rest_shape": bool(self.keep_shape),
+        return {"model": self.model.lower(), "pose_weight": float(self.pose_weight), "gamma": float(self.gamma), "keep_rest_shape": bool(self.keep_shape),
                 "h": None, "h_fraction": float(self.sampling),
                 "max_rounds": MAX_ROUNDS, "max_iterations": MAX_ITERATIONS}

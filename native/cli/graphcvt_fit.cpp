@@ -1,4 +1,5 @@
-// graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--gamma G] [--h H] [--h-fraction F] [--method fast|pipeline|reference]
+// graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--gamma G] [--h H]
+// [--h-fraction F] [--method fast|pipeline|reference]
 //              [--threads N] [--max-iterations N] [--no-links]
 // Fits the skeleton's bones into the mesh and writes the result document (docs/formats.md). Any failure: one line
 // on stderr and a non-zero exit code.
@@ -17,7 +18,8 @@
 namespace {
 
 constexpr const char* usage =
-    "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--gamma G] [--h H] [--h-fraction F]\n"
+    "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--gamma G] "
+    "[--h H] [--h-fraction F]\n"
     "                    [--method fast|pipeline|reference] [--threads N] [--max-iterations N] [--no-links]\n";
 
 struct UsageError : std::runtime_error {
@@ -56,6 +58,10 @@ Arguments parse_arguments(int argc, char** argv) {
       std::exit(0);
     } else if (flag == "-o" || flag == "--output")
       args.output = value();
+    else if (flag == "--model")
+      args.options.model = graphcvt::fit_model_from_name(value());
+    else if (flag == "--pose-weight")
+      args.options.pose_weight = parse_number(flag, value());
     else if (flag == "--gamma")
       args.options.gamma = parse_number(flag, value());
     else if (flag == "--h")

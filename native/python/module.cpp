@@ -115,9 +115,15 @@ auto run_released(std::optional<py::function> progress, FitOptions& options, Wor
   return result;
 }
 
-FitOptions fit_options(double gamma, bool keep_rest_shape, bool align, bool move_joints, std::optional<double> h,
-                       double h_fraction, int max_iterations, int max_rounds, const std::string& method, int threads) {
+FitOptions fit_options(const std::string& model, double gamma, bool keep_rest_shape, bool align, bool move_joints,
+                       std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
+                       const std::string& method, int threads, double shape_weight, double axial_weight,
+                       double pose_weight) {
   FitOptions options;
+  options.model = fit_model_from_name(model);
+  options.shape_weight = shape_weight;
+  options.axial_weight = axial_weight;
+  options.pose_weight = pose_weight;
   options.gamma = gamma;
   options.keep_rest_shape = keep_rest_shape;
   options.align = align;
@@ -269,12 +275,14 @@ PYBIND11_MODULE(graphcvt, m) {
       [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E, double gamma,
          bool keep_rest_shape, bool align, bool move_joints, std::optional<double> h, double h_fraction,
          std::optional<std::vector<int>> fixed, int max_iterations, int max_rounds, const std::string& method,
-         int threads, std::optional<py::function> progress) {
+         int threads, std::optional<py::function> progress, const std::string& model, double shape_weight,
+         double axial_weight, double pose_weight) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
-        FitOptions options = fit_options(gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations,
-                                         max_rounds, method, threads);
+        FitOptions options =
+            fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
+                        method, threads, shape_weight, axial_weight, pose_weight);
         if (fixed) options.fixed_joints = *fixed;
         return run_released(progress, options,
                             [&] { return fit_graph(vertices, triangles, joints, segments, options); });
@@ -283,20 +291,24 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("keep_rest_shape") = false, py::arg("align") = false, py::arg("move_joints") = true,
       py::arg("h") = py::none(), py::arg("h_fraction") = 0.02, py::arg("fixed") = py::none(),
       py::arg("max_iterations") = 200, py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0,
-      py::arg("progress") = py::none(),
-      "Fits graph (X, E) into the soup (V, T) by minimising F (Eq. 6) with L-BFGS; h in mesh units "
-      "(None: h_fraction of the bbox diagonal); fixed: joints that stay put; progress(round, iteration, F) -> bool.");
+      py::arg("progress") = py::none(), py::arg("model") = "paper", py::arg("shape_weight") = FitOptions{}.shape_weight,
+      py::arg("axial_weight") = FitOptions{}.axial_weight, py::arg("pose_weight") = FitOptions{}.pose_weight,
+      "Fits graph (X, E) into the soup (V, T): model 'paper' minimises F (Eq. 6) with L-BFGS, 'centring' centres "
+      "the segments keeping the graph's shape; h in mesh units (None: h_fraction of the bbox diagonal); fixed: "
+      "joints that stay put; progress(round, iteration, F) -> bool.");
 
   m.def(
       "fit_bones",
       [](const DoubleArray& V, const IndexArray& T, const py::list& bone_list, double gamma, bool keep_rest_shape,
          bool align, bool move_joints, std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
-         const std::string& method, int threads, bool link_unconnected, std::optional<py::function> progress) {
+         const std::string& method, int threads, bool link_unconnected, std::optional<py::function> progress,
+         const std::string& model, double shape_weight, double axial_weight, double pose_weight) {
         const Points vertices = to_points(V, "V");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const std::vector<Bone> bones = to_bones(bone_list);
-        FitOptions options = fit_options(gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations,
-                                         max_rounds, method, threads);
+        FitOptions options =
+            fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
+                        method, threads, shape_weight, axial_weight, pose_weight);
         SkeletonOptions skeleton_options;
         skeleton_options.link_unconnected = link_unconnected;
         const BoneFitResult result = run_released(
@@ -330,7 +342,9 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("V"), py::arg("T"), py::arg("bones"), py::arg("gamma") = 0.02, py::arg("keep_rest_shape") = false,
       py::arg("align") = false, py::arg("move_joints") = true, py::arg("h") = py::none(), py::arg("h_fraction") = 0.02,
       py::arg("max_iterations") = 200, py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0,
-      py::arg("link_unconnected") = true, py::arg("progress") = py::none(),
+      py::arg("link_unconnected") = true, py::arg("progress") = py::none(), py::arg("model") = "paper",
+      py::arg("shape_weight") = FitOptions{}.shape_weight, py::arg("axial_weight") = FitOptions{}.axial_weight,
+      py::arg("pose_weight") = FitOptions{}.pose_weight,
       "Fits an armature given as a list of dicts {name, parent, head, tail, connected, deform, fit}: returns "
       "dict(bones={name: (head, tail)}, bone_names, vertex_labels (index into bone_names), iterations, energy, ...).");
 }

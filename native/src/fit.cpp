@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "graphcvt/centring_fit.h"
 #include "graphcvt/domain.h"
 #include "graphcvt/energy.h"
 #include "graphcvt/graph.h"
@@ -27,6 +28,18 @@ void check_options(const FitOptions& options, Eigen::Index joint_count) {
     if (!ok) throw std::invalid_argument(message);
   };
   require(std::isfinite(options.gamma) && options.gamma >= 0, "gamma must be finite and non-negative");
+  require(std::isfinite(options.shape_weight) && options.shape_weight >= 0,
+          "shape_weight must be finite and non-negative");
+  require(std::isfinite(options.axial_weight) && options.axial_weight >= 0 && options.axial_weight <= 1,
+          "axial_weight must be in [0, 1]");
+  require(std::isfinite(options.local_scale) && options.local_scale >= 0 && options.local_scale <= 1,
+          "local_scale must be in [0, 1]");
+  require(std::isfinite(options.pose_weight) && options.pose_weight >= 0,
+          "pose_weight must be finite and non-negative");
+  require(std::isfinite(options.damping) && options.damping > 0, "damping must be finite and positive");
+  require(options.local_iterations >= 1, "local_iterations must be at least 1");
+  require(std::isfinite(options.move_tolerance) && options.move_tolerance >= 0,
+          "move_tolerance must be finite and non-negative");
   require(std::isfinite(options.h), "h must be finite");
   require(options.h > 0 || (std::isfinite(options.h_fraction) && options.h_fraction > 0),
           "h_fraction must be finite and positive");
@@ -161,6 +174,12 @@ Points fit_in_rounds(const Domain& domain, Points joints, const Points& rest, co
 
 }  // namespace
 
+FitModel fit_model_from_name(const std::string& name) {
+  if (name == "paper") return FitModel::paper;
+  if (name == "centring") return FitModel::centring;
+  throw std::invalid_argument("unknown fit model '" + name + "' (expected paper or centring)");
+}
+
 FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const Segments& E,
                     const FitOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -187,12 +206,22 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   Points rest = units.apply(X);
   Points joints = rest;
   Samples samples = sample_graph(joints, E, h);
-  if (options.align && options.fixed_joints.empty()) {
+  if (options.model == FitModel::centring) {
+    const auto observe = [&](int iteration, double value, double move) {
+      ++result.iterations;
+      result.energy_history.push_back(value / (units.scale * units.scale));
+      result.gradient_norm_history.push_back(move / units.scale);
+      if (options.progress && !options.progress(0, iteration, result.energy_history.back())) result.cancelled = true;
+      return !result.cancelled;
+    };
+    result.rounds = 1;
+    if (!free_joints.empty()) joints = centring_fit(domain, rest, E, h, options, is_fixed, observe, samples, result);
+  } else if (options.align && options.fixed_joints.empty()) {
     joints = fit_in_rounds(domain, joints, rest, E, h, options, units, result, samples,
                            [&](const Points& start) { return std::make_unique<AxisScaleTranslation>(start, h); });
     rest = joints;  // the template's shape, in its new place and proportions
   }
-  if (options.move_joints && !free_joints.empty() && !result.cancelled)
+  if (options.model == FitModel::paper && options.move_joints && !free_joints.empty() && !result.cancelled)
     joints = fit_in_rounds(domain, joints, rest, E, h, options, units, result, samples,
                            [&](const Points& start) { return std::make_unique<FreeJoints>(start, free_joints, h); });
   if (result.cancelled) {

@@ -47,10 +47,15 @@ void expect_robust(const Mesh& mesh, const std::string& name, double mass_tolera
 
   const Graph g = y_graph();
   const Mesh clean = clean_solid();
-  const FitResult reference = fit_graph(clean.V, clean.T, g.X, g.E);
-  const FitResult fit = fit_graph(mesh.V, mesh.T, g.X, g.E);
-  EXPECT_TRUE(fit.joints.allFinite()) << name;
-  EXPECT_LE((fit.joints - reference.joints).rowwise().norm().maxCoeff(), fit_tolerance) << name;
+  for (const FitModel model : {FitModel::paper, FitModel::centring}) {
+    FitOptions options;
+    options.model = model;
+    const FitResult reference = fit_graph(clean.V, clean.T, g.X, g.E, options);
+    const FitResult fit = fit_graph(mesh.V, mesh.T, g.X, g.E, options);
+    EXPECT_TRUE(fit.joints.allFinite()) << name;
+    EXPECT_LE((fit.joints - reference.joints).rowwise().norm().maxCoeff(), fit_tolerance)
+        << name << (model == FitModel::paper ? " (paper)" : " (centring)");
+  }
 }
 
 // The cells are the same to rounding; the fits stop where the tolerances of section 5 stop them, which rounding

@@ -12,7 +12,16 @@
 
 namespace graphcvt {
 
+// paper: L-BFGS on F = G~ + gamma |Omega| R (Eq. 6). centring: bones centred in the mesh's cross-sections with the
+// rig's shape kept up to joint rotations and one scale (centring_fit.h); gamma, keep_rest_shape, align, the
+// rounds and the L-BFGS tolerances do not apply to it.
+enum class FitModel { paper, centring };
+
+// @throws std::invalid_argument for an unknown name
+FitModel fit_model_from_name(const std::string& name);
+
 struct FitOptions {
+  FitModel model = FitModel::paper;
   double gamma = 0.02;                // regularisation weight (Eq. 6), 3D default of the paper
   bool keep_rest_shape = false;       // measure R from the starting graph's Laplacian (regularisation.h)
   bool align = false;                 // first move the graph as a whole: axis scales and translation minimising F
@@ -25,6 +34,16 @@ struct FitOptions {
   int max_rounds = 8;                 // re-sampling rounds
   double gradient_tolerance = 1e-7;   // |grad F| in normalised units (bbox diagonal 1), section 5
   double decrease_tolerance = 1e-10;  // decrease of F between iterations, normalised units
+  double shape_weight = 30;           // centring: mu, weight of the rig's shape against the centring
+  double local_scale = 0.5;           // centring: a of rigid_shape.h, how freely the proportions adapt
+  double outside_weight = 1;          // centring: weight of a sample outside the mesh against one inside
+  double axial_weight = 0.2;          // centring: beta, share of the along-bone pull that is kept
+  double pose_weight = 0;             // centring: nu, weight of the template's pose up to one similarity; 0 lets
+                                      // limbs turn (a template in another pose), 1 holds a rig that already
+                                      // stands as the character does
+  double damping = 1e-3;              // centring: eps, weight of staying where the last iteration ended
+  double move_tolerance = 1e-4;       // centring: stop when no joint moves farther (normalised units)
+  int local_iterations = 30;          // centring: rotation/scale and joint updates per evaluation of the cells
   ClipMethod method = ClipMethod::fast;
   int threads = 0;  // 0 = all cores
   // Called after each L-BFGS iteration with (round, iteration, F in caller units); returning false cancels.
@@ -39,11 +58,13 @@ struct FitResult {
   std::vector<double> sample_mass;  // m_k of each sample's clipped cell
   Points sample_centroid;           // c_k
   std::vector<int> vertex_labels;   // segment of the nearest sample, per mesh vertex
-  int iterations = 0;               // L-BFGS iterations over all rounds
+  int iterations = 0;               // L-BFGS iterations over all rounds (centring: fixed-point iterations)
   int evaluations = 0;              // F + grad F evaluations
   int rounds = 0;
-  std::vector<double> energy_history;         // F after each iteration, caller's units
-  std::vector<double> gradient_norm_history;  // |grad F| after each iteration, caller's units
+  std::vector<double> energy_history;         // F after each iteration, caller's units (centring: C of
+                                              // centring_fit.h before each step, caller's length^2)
+  std::vector<double> gradient_norm_history;  // |grad F| after each iteration, caller's units (centring: the
+                                              // largest joint move of each iteration, caller's units)
   double volume = 0;                          // |Omega|
   bool flipped = false;                       // the soup faced inward and was flipped
   bool cancelled = false;

@@ -11,10 +11,9 @@ from mathutils import Vector
 
 REPO = Path(__file__).resolve().parents[3]
 BUNDLED_HUMAN = REPO / "tests" / "data" / "Male_Casual.fbx"  # CC0, Quaternius (tests/data/LICENSE-CC0.txt)
-# Operator options for fitting a template (a metarig, or a rig into its own character): it keeps its shape (Keep Rig
-# Shape, docs/math.md keep_rest_shape) under a regularisation strong enough to hold it. With the paper's defaults
-# (gamma 0.02, R straightening every chain) links stretch and chains wander off a template.
-TEMPLATE_OPTIONS = dict(keep_shape=True, gamma=0.2)
+# Operator options for fitting a rig back into its own character, moved away: the centring fit (the add-on's
+# default), holding the pose as a whole, since the rig already stands as the character does (docs/math.md).
+REFIT_OPTIONS = dict(model='CENTRING', pose_weight=1.0)
 
 
 def build_dir():

@@ -47,8 +47,9 @@ def steps():
         bpy.ops.ed.undo_push(message="set-up")  # what the UI does after each of the user's steps
 
     with bpy.context.temp_override(**override):
+        # The paper's energy at these samplings takes longer than a second: both fits turn modal.
         results["slow_invoke"] = sorted(bpy.ops.object.cvt_fit_armature('INVOKE_DEFAULT', sampling=0.003,
-                                                                          bones='SELECTED'))
+                                                                          bones='SELECTED', model='PAPER'))
     yield 0.5
     results["fitting_in_worker"] = fitting()
     window.event_simulate(type='ESC', value='PRESS')
@@ -62,7 +63,7 @@ def steps():
 
     with bpy.context.temp_override(**override):
         results["invoke"] = sorted(bpy.ops.object.cvt_fit_armature('INVOKE_DEFAULT', sampling=0.01,
-                                                                     bones='SELECTED'))
+                                                                     bones='SELECTED', model='PAPER'))
     start = time.monotonic()
     while fitting() and time.monotonic() - start < 120:
         yield 0.2

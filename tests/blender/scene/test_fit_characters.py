@@ -8,7 +8,7 @@ import pytest
 import blender_scene as bs
 
 CHARACTERS = ["Chick", "Horse", "Male_Casual"]
-REFIT = dict(bones='SELECTED', **bs.TEMPLATE_OPTIONS)  # the bones that carry weight, as a template
+REFIT = dict(bones='SELECTED', **bs.REFIT_OPTIONS)  # the bones that carry weight, as a template
 
 
 def axes(bone):
@@ -26,13 +26,7 @@ def displaced(request, empty_scene):
     return bs.displaced_character(bs.character(request.param))
 
 
-# The chick's thin legs are pulled up into its body by the CVT energy whatever the options (docs/accuracy.md):
-# a known failure of the fit's accuracy, kept visible here; strict, so that fixing it turns this red.
-ACCURACY_CASES = [pytest.param("Chick", marks=pytest.mark.xfail(strict=True, reason="docs/accuracy.md")),
-                  "Horse", "Male_Casual"]
-
-
-@pytest.mark.parametrize("name", ACCURACY_CASES)
+@pytest.mark.parametrize("name", CHARACTERS)
 def test_fit_moves_the_rig_back_closer_to_the_artists(name, empty_scene):
     armature, meshes, reference, weighted = bs.displaced_character(bs.character(name))
     before = bs.mean_joint_error(bs.world_ends(armature, weighted), reference)

@@ -42,6 +42,7 @@ def test_operator_panel_and_menu_are_registered(addon):
     assert panel.bl_category == "CVT Fit" and panel.bl_region_type == 'UI'
     assert addon.blender.ui.draw_menu_entry in bpy.types.VIEW3D_MT_object._dyn_ui_initialize()
     settings = bpy.context.scene.cvt_fit
+    assert (settings.model, settings.pose_weight) == ('CENTRING', 0.0)
     assert (settings.gamma, settings.sampling) == (pytest.approx(0.02), pytest.approx(0.02))
     assert settings.bones == 'DEFORM'
     assert not settings.keep_shape

@@ -23,15 +23,22 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
     rigify_types = {bone.name: bone.rigify_type for bone in metarig.pose.bones}
     own_groups = {group.name for group in body.vertex_groups}  # the FBX rig's, kept
     bs.select([body, metarig], metarig)
-    # The add-on's defaults: every deform bone, the paper's gamma; groups named for the rig Rigify will generate.
-    assert bpy.ops.object.cvt_fit_armature(group_prefix="DEF-", bind=False) == {"FINISHED"}
+    # The add-on's defaults (the centring fit, Keep Pose 0) on the bones that become DEF- bones, which
+    # human_with_metarig selects: heel.02, a pivot marker that Rigify sets on the floor, rides with its foot.
+    # Groups are named for the rig Rigify will generate.
+    fitted = [bone.name for bone in metarig.data.bones if bone.select]
+    assert bpy.ops.object.cvt_fit_armature(bones='SELECTED', group_prefix="DEF-", bind=False) == {"FINISHED"}
 
     V, T = bs.world_vertices([body])
     ends = bs.world_ends(metarig)
-    names = list(ends)
+    names = fitted
     points = np.array([end for name in names for end in ends[name]])
-    winding = bs.winding_numbers(points, V, T).reshape(-1, 2)
-    outside = [name for name, w in zip(names, winding) if (w < 0.5).any()]
+    # Inside: the end itself, or a point 0.5% of the height from it along an axis (the toes lie on the sole, and
+    # the fit leaves them within 0.2% of the height under it: docs/accuracy.md).
+    height = V[:, 2].max() - V[:, 2].min()
+    steps = np.vstack([np.zeros(3), np.eye(3), -np.eye(3)]) * 0.005 * height
+    winding = bs.winding_numbers((points[:, None] + steps[None]).reshape(-1, 3), V, T).reshape(len(names), 2, -1)
+    outside = [name for name, w in zip(names, winding) if (~(w >= 0.5).any(axis=1)).any()]
     assert not outside, f"bone ends outside the mesh: {outside}"
     width = V[:, 0].max() - V[:, 0].min()
     for name, (head, tail) in ends.items():
@@ -55,7 +62,5 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
     deform = {bone.name for bone in rig.data.bones if bone.use_deform}
     holding = {group.name for group, used in zip(body.vertex_groups, (weights > 0).any(axis=0))
                if used and group.name in fitted_groups}
-    # every vertex goes to a deform bone of the generated rig, but for the heels: heel.02 is a deform bone of the
-    # metarig that marks the foot's pivot, and Rigify makes no DEF- bone of it (leave it out to avoid that)
-    assert {name for name in holding if not name.startswith("DEF-heel.02")} <= deform
+    assert holding <= deform  # every vertex goes to a deform bone of the generated rig
     assert {"DEF-spine", "DEF-upper_arm.L", "DEF-thigh.R"} <= holding

@@ -1,0 +1,192 @@
+#include "graphcvt/centring_fit.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "graphcvt/graph.h"
+#include "graphcvt/rigid_shape.h"
+#include "graphcvt/soup_tree.h"
+
+namespace graphcvt {
+
+namespace {
+
+// The normal equations of C (centring_fit.h) over the free joints; blocks that touch a fixed joint go to the
+// right-hand side.
+class NormalEquations {
+ public:
+  NormalEquations(const Points& X, const std::vector<bool>& is_fixed) : X_(X), unknown_(X.rows(), -1) {
+    int n = 0;
+    for (Eigen::Index j = 0; j < X.rows(); ++j)
+      if (!is_fixed[j]) unknown_[j] = n++;
+    rhs_ = Eigen::VectorXd::Zero(3 * n);
+  }
+
+  // Adds w r^T r for the residual r = M (sum_a c_a x_a - t), a sum over (joint, coefficient) pairs.
+  void add_residual(const std::vector<std::pair<int, double>>& terms, const Eigen::Matrix3d& MtM, const Vec3& t,
+                    double w) {
+    for (const auto& [a, ca] : terms) {
+      if (unknown_[a] < 0) continue;
+      Vec3 r = MtM * t;
+      for (const auto& [b, cb] : terms) {
+        if (unknown_[b] < 0) {
+          r -= MtM * (cb * X_.row(b).transpose());
+          continue;
+        }
+        for (int u = 0; u < 3; ++u)
+          for (int v = 0; v < 3; ++v)
+            if (MtM(u, v) != 0)
+              triplets_.emplace_back(3 * unknown_[a] + u, 3 * unknown_[b] + v, w * ca * cb * MtM(u, v));
+      }
+      rhs_.segment<3>(3 * unknown_[a]) += w * ca * r;
+    }
+  }
+
+  void factorise() {
+    Eigen::SparseMatrix<double> A(rhs_.size(), rhs_.size());
+    A.setFromTriplets(triplets_.begin(), triplets_.end());
+    ldlt_.compute(A);
+    if (ldlt_.info() != Eigen::Success) throw std::runtime_error("centring fit: the joint system is singular");
+  }
+
+  // Adds w r^T r for r = (x_j - x_i) - t to the right-hand side only: the matrix part is the same for every t and
+  // was added with t = 0 before factorise().
+  void add_target(Eigen::VectorXd& rhs, int j, int i, const Vec3& t, double w) const {
+    if (unknown_[j] >= 0) rhs.segment<3>(3 * unknown_[j]) += w * t;
+    if (unknown_[i] >= 0) rhs.segment<3>(3 * unknown_[i]) -= w * t;
+  }
+
+  // Adds w r^T r for r = x_i - t to the right-hand side only (its matrix part added with t = 0).
+  void add_pull(Eigen::VectorXd& rhs, int i, const Vec3& t, double w) const {
+    if (unknown_[i] >= 0) rhs.segment<3>(3 * unknown_[i]) += w * t;
+  }
+
+  Eigen::VectorXd zero_rhs() const { return Eigen::VectorXd::Zero(rhs_.size()); }
+
+  // @returns the joints that solve the factorised system with `extra` added to its right-hand side (fixed joints
+  // as they were)
+  Points solve(const Eigen::VectorXd& extra) const {
+    const Eigen::VectorXd x = ldlt_.solve(rhs_ + extra);
+    Points result = X_;
+    for (Eigen::Index j = 0; j < X_.rows(); ++j)
+      if (unknown_[j] >= 0) result.row(j) = x.segment<3>(3 * unknown_[j]).transpose();
+    return result;
+  }
+
+ private:
+  const Points& X_;
+  std::vector<int> unknown_;
+  std::vector<Eigen::Triplet<double>> triplets_;
+  Eigen::VectorXd rhs_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+};
+
+double largest_move(const Points& a, const Points& b) { return (a - b).rowwise().norm().maxCoeff(); }
+
+}  // namespace
+
+Points centring_fit(const Domain& domain, const Points& start, const Segments& E, double h, const FitOptions& options,
+                    const std::vector<bool>& is_fixed, const std::function<bool(int, double, double)>& observe,
+                    Samples& samples, FitResult& result) {
+  const std::vector<std::vector<int>> neighbours = joint_neighbours(static_cast<int>(start.rows()), E);
+  int shape_terms = 0;
+  for (const auto& ring : neighbours) shape_terms += static_cast<int>(ring.size());
+  const double shape_weight = shape_terms > 0 ? options.shape_weight / shape_terms : 0;
+  const double pose_weight = options.pose_weight / static_cast<double>(start.rows());
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  Points X = start;
+  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    samples = sample_graph(X, E, h);
+    const Points P = sample_positions(X, E, samples);
+    const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);
+    ++result.evaluations;
+
+    // The centring: every sample with a cell counts the same (each stands for h of bone), so that thin limbs have as
+    // much say per length as the bulk of the body.
+    NormalEquations system(X, is_fixed);
+    double value = 0;
+    const double w = 1.0 / static_cast<double>(samples.size());
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const CellMoments& cell = cells[k];
+      if (!(cell.mass > 0)) continue;  // a sample whose cell misses the mesh pulls nowhere
+      const int i = E(samples.edge[k], 0), j = E(samples.edge[k], 1);
+      const double lambda = samples.lambda[k];
+      const Vec3 u = (X.row(j) - X.row(i)).normalized();
+      const bool terminal =
+          (lambda == 1.0 && neighbours[i].size() == 1) || (lambda == 0.0 && neighbours[j].size() == 1);
+      // A sample outside the mesh is drawn all the way to its centroid, which is inside: bones end in the body.
+      const bool outside = domain.tree && domain.tree->winding_number(domain.corners, P.row(k).transpose()) == 0;
+      const Eigen::Matrix3d projection =
+          terminal || outside ? I : Eigen::Matrix3d(I - (1 - options.axial_weight) * u * u.transpose());
+      const double wk = outside ? options.outside_weight * w : w;
+      const Vec3 c = cell.centroid_or(P.row(k).transpose());
+      system.add_residual({{i, lambda}, {j, 1 - lambda}}, projection.transpose() * projection, c, wk);
+      value += wk * (projection * (P.row(k).transpose() - c)).squaredNorm();
+    }
+    // The priors' matrix parts (their targets follow the joints, below) and the damping.
+    for (std::size_t i = 0; i < neighbours.size(); ++i)
+      for (int j : neighbours[i])
+        system.add_residual({{j, 1.0}, {static_cast<int>(i), -1.0}}, I, Vec3::Zero(), shape_weight);
+    for (Eigen::Index i = 0; i < X.rows(); ++i) {
+      system.add_residual({{static_cast<int>(i), 1.0}}, I, Vec3::Zero(), pose_weight);
+      system.add_residual({{static_cast<int>(i), 1.0}}, I, X.row(i).transpose(), options.damping);
+    }
+    value += options.shape_weight *
+             rigid_shape_energy(X, start, neighbours, best_frame(X, start, neighbours, options.local_scale));
+    system.factorise();
+
+    // With the cells fixed, alternate the local step (rotations and scale of rigid_shape.h, the similarity of the
+    // pose prior) and the linear solve, whose matrix does not depend on them, until the joints settle.
+    Points next = X;
+    for (int local = 0; local < options.local_iterations; ++local) {
+      const RigidShapeFrame frame = best_frame(next, start, neighbours, options.local_scale);
+      Eigen::VectorXd targets = system.zero_rhs();
+      for (std::size_t i = 0; i < neighbours.size(); ++i)
+        for (int j : neighbours[i])
+          system.add_target(targets, j, static_cast<int>(i),
+                            frame.scale[i] * frame.rotation[i] * (start.row(j) - start.row(i)).transpose(),
+                            shape_weight);
+      if (pose_weight > 0) {
+        const Eigen::Matrix4d similarity = Eigen::umeyama(start.transpose(), next.transpose(), true);
+        for (Eigen::Index i = 0; i < X.rows(); ++i)
+          system.add_pull(
+              targets, static_cast<int>(i),
+              similarity.topLeftCorner<3, 3>() * start.row(i).transpose() + similarity.topRightCorner<3, 1>(),
+              pose_weight);
+      }
+      const Points solved = system.solve(targets);
+      const double settled = largest_move(solved, next);
+      next = solved;
+      if (!(settled >= 0.1 * options.move_tolerance)) break;  // also leaves on NaN, caught below
+    }
+    if (!next.allFinite()) throw std::runtime_error("centring fit: a step gave non-finite joints");
+
+    // A trust region: no joint moves farther than one sampling interval per evaluation of the cells, which keeps
+    // the fixed point from overshooting where the centroids jump.
+    double move = largest_move(next, X);
+    if (move > h) {
+      next = X + (h / move) * (next - X);
+      move = h;
+    }
+    bool collapsed = false;
+    for (Eigen::Index e = 0; e < E.rows() && !collapsed; ++e)
+      collapsed = !((next.row(E(e, 1)) - next.row(E(e, 0))).norm() > 1e-9 * domain.bbox_diagonal());
+    if (collapsed) {
+      result.warnings.push_back("centring fit: a step would collapse a segment; the joints before it were kept");
+      break;
+    }
+    X = next;
+    if (!observe(iteration, value, move)) {
+      samples = sample_graph(start, E, h);
+      return start;
+    }
+    if (move < options.move_tolerance) break;
+  }
+  samples = sample_graph(X, E, h);
+  return X;
+}
+
+}  // namespace graphcvt

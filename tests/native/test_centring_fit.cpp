@@ -1,0 +1,168 @@
+// The centring fit (centring_fit.h) and its shape prior (rigid_shape.h).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <tuple>
+
+#include "graphcvt/fit.h"
+#include "graphcvt/graph.h"
+#include "graphcvt/rigid_shape.h"
+#include "test_meshes.h"
+
+namespace graphcvt::testing {
+namespace {
+
+// A small tree: a chain of three with a branch, bent at its joints.
+void bent_tree(Points& X, Segments& E) {
+  X.resize(5, 3);
+  X << 0, 0, 0, 1, 0.2, 0, 1.8, 0.9, 0.1, 1.1, -0.7, 0.3, 2.4, 1.0, 0.5;
+  E.resize(4, 2);
+  E << 0, 1, 1, 2, 1, 3, 2, 4;
+}
+
+TEST(rigid_shape, a_similarity_of_the_rest_shape_costs_nothing_and_gives_its_scale) {
+  Points rest;
+  Segments E;
+  bent_tree(rest, E);
+  const auto neighbours = joint_neighbours(static_cast<int>(rest.rows()), E);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const Points X = ((1.3 * rest * R.transpose()).rowwise() + Eigen::RowVector3d(0.4, -2, 5)).eval();
+  const RigidShapeFrame frame = best_frame(X, rest, neighbours, 0.5);
+  EXPECT_NEAR(frame.graph_scale, 1.3, 1e-12);
+  for (double s : frame.scale) EXPECT_NEAR(s, 1.3, 1e-12);
+  for (std::size_t i = 0; i < neighbours.size(); ++i)
+    if (neighbours[i].size() > 1) EXPECT_LT((frame.rotation[i] - R).norm(), 1e-10) << "joint " << i;
+  EXPECT_LT(rigid_shape_energy(X, rest, neighbours, frame), 1e-20);
+}
+
+TEST(rigid_shape, bending_a_joint_or_stretching_one_bone_costs_energy) {
+  Points rest;
+  Segments E;
+  bent_tree(rest, E);
+  const auto neighbours = joint_neighbours(static_cast<int>(rest.rows()), E);
+  Points stretched = rest;
+  stretched.row(4) += 0.5 * (rest.row(4) - rest.row(2));
+  EXPECT_GT(rigid_shape_energy(stretched, rest, neighbours, best_frame(stretched, rest, neighbours)), 1e-3);
+  // Turning a terminal bone about its joint changes the angle at joint 2, which its one-ring measures.
+  Points bent = rest;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.8, Vec3::UnitZ()).toRotationMatrix();
+  bent.row(4) = rest.row(2) + (turn * (rest.row(4) - rest.row(2)).transpose()).transpose();
+  EXPECT_GT(rigid_shape_energy(bent, rest, neighbours, best_frame(bent, rest, neighbours)), 1e-3);
+}
+
+// A two-segment chain bent at the corner of the L solid, its ends off the arms' axes.
+std::tuple<Mesh, Points, Segments> bent_chain_in_l_solid() {
+  Points X(3, 3);
+  X << 0.3, 1.6, 0.5, 0.5, 0.5, 0.5, 1.6, 0.3, 0.5;
+  Segments E(2, 2);
+  E << 0, 1, 1, 2;
+  return {l_solid(), X, E};
+}
+
+FitOptions centring() {
+  FitOptions options;
+  options.model = FitModel::centring;
+  return options;
+}
+
+// The start is off axis and too short; the chain keeps its proportions (equal bones), is centred on the axis and
+// reaches into both ends of the box.
+TEST(centring_fit, chain_in_an_elongated_box_is_centred_and_keeps_its_proportions) {
+  const Mesh mesh = box(Vec3(-2, -0.3, -0.3), Vec3(2, 0.3, 0.3));
+  Points X(3, 3);
+  X << -1.1, 0.12, -0.1, 0.0, 0.1, -0.08, 1.1, 0.08, -0.06;
+  Segments E(2, 2);
+  E << 0, 1, 1, 2;
+  const FitResult fit = fit_graph(mesh.V, mesh.T, X, E, centring());
+  for (Eigen::Index j = 0; j < 3; ++j)
+    EXPECT_LT(std::hypot(fit.joints(j, 1), fit.joints(j, 2)), 0.02) << "joint " << j << ": " << fit.joints.row(j);
+  const double left = (fit.joints.row(1) - fit.joints.row(0)).norm(),
+               right = (fit.joints.row(2) - fit.joints.row(1)).norm();
+  EXPECT_NEAR(left / right, 1.0, 0.02);
+  EXPECT_LT(fit.joints(0, 0), -1.5);
+  EXPECT_GT(fit.joints(2, 0), 1.5);
+  EXPECT_GT(fit.iterations, 0);
+  EXPECT_EQ(fit.energy_history.size(), static_cast<std::size_t>(fit.iterations));
+  EXPECT_LT(fit.gradient_norm_history.back(), fit.gradient_norm_history.front());  // the moves shrink
+}
+
+// An L-shaped template of the right shape, shifted and turned, goes back into the two arms of the L solid.
+TEST(centring_fit, a_turned_l_template_lands_in_the_arms_of_the_l_solid) {
+  const Mesh mesh = l_solid();  // arms of width 1 along x and y from the unit square at the origin
+  Points X(3, 3);
+  X << 0.5, 1.7, 0.5, 0.5, 0.5, 0.5, 1.7, 0.5, 0.5;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.25, Vec3::UnitZ()).toRotationMatrix();
+  const Points start = ((X.rowwise() - Eigen::RowVector3d(1, 1, 0.5)) * turn.transpose()).rowwise() +
+                       Eigen::RowVector3d(1.1, 1.05, 0.45);
+  Segments E(2, 2);
+  E << 0, 1, 1, 2;
+  const FitResult fit = fit_graph(mesh.V, mesh.T, start, E, centring());
+  EXPECT_NEAR(fit.joints(0, 0), 0.5, 0.08);  // the arm along y is centred in x and z
+  EXPECT_NEAR(fit.joints(2, 1), 0.5, 0.08);  // the arm along x in y and z
+  for (Eigen::Index j = 0; j < 3; ++j) EXPECT_NEAR(fit.joints(j, 2), 0.5, 0.02) << "joint " << j;
+}
+
+TEST(centring_fit, fixed_joints_do_not_move) {
+  const auto [mesh, X, E] = bent_chain_in_l_solid();
+  FitOptions options = centring();
+  options.fixed_joints = {1};
+  const FitResult fit = fit_graph(mesh.V, mesh.T, X, E, options);
+  EXPECT_EQ(Vec3(fit.joints.row(1)), Vec3(X.row(1)));
+  EXPECT_GT((fit.joints.row(0) - X.row(0)).norm(), 1e-3);
+}
+
+TEST(centring_fit, cancelling_returns_the_start) {
+  const auto [mesh, X, E] = bent_chain_in_l_solid();
+  FitOptions options = centring();
+  int calls = 0;
+  options.progress = [&](int, int, double) { return ++calls < 2; };
+  const FitResult fit = fit_graph(mesh.V, mesh.T, X, E, options);
+  EXPECT_TRUE(fit.cancelled);
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(fit.joints, X);
+}
+
+TEST(centring_fit, one_and_two_threads_give_the_same_bits) {
+  const auto [mesh, X, E] = bent_chain_in_l_solid();
+  FitOptions one = centring(), two = centring();
+  one.threads = 1;
+  two.threads = 2;
+  EXPECT_EQ(fit_graph(mesh.V, mesh.T, X, E, one).joints, fit_graph(mesh.V, mesh.T, X, E, two).joints);
+}
+
+// A graph far outside the mesh is drawn towards it in finite steps, never NaN. (Holes, T-junctions, skinny
+// triangles, duplicated vertices: test_robustness.cpp runs both models.)
+TEST(centring_fit, a_graph_far_outside_is_drawn_towards_the_mesh) {
+  const Mesh mesh = box(Vec3(-1, -0.3, -0.3), Vec3(1, 0.3, 0.3));
+  Points X(3, 3);
+  X << 4, 3, 0, 5, 3, 0, 6, 3.5, 0;
+  Segments E(2, 2);
+  E << 0, 1, 1, 2;
+  const FitResult far = fit_graph(mesh.V, mesh.T, X, E, centring());
+  EXPECT_TRUE(far.joints.allFinite());
+  EXPECT_LT(far.joints.rowwise().norm().maxCoeff(), X.rowwise().norm().minCoeff());
+}
+
+TEST(centring_fit, bad_weights_are_named) {
+  const Mesh mesh = l_solid();
+  Points X(2, 3);
+  X << 0.5, 0.5, 0.5, 0.5, 1.5, 0.5;
+  Segments E(1, 2);
+  E << 0, 1;
+  FitOptions options = centring();
+  options.axial_weight = 1.5;
+  EXPECT_THROW(
+      try { fit_graph(mesh.V, mesh.T, X, E, options); } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("axial_weight"), std::string::npos);
+        throw;
+      },
+      std::invalid_argument);
+  options = centring();
+  options.shape_weight = NAN;
+  EXPECT_THROW(fit_graph(mesh.V, mesh.T, X, E, options), std::invalid_argument);
+  EXPECT_THROW(fit_model_from_name("lloyd"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace graphcvt::testing

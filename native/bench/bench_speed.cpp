@@ -310,7 +310,7 @@ ordered_json measure_evaluation(const bench::BenchCase& c, const Options& option
 }
 
 // Child, part "fit": the whole fit_graph with the fast clipper (local on closed soups, the pipeline on open ones),
-// single thread, from the character's own skeleton.
+// single thread, from the character's own skeleton: the paper's model, then the centring fit.
 ordered_json measure_fit(const bench::BenchCase& c, const Options& options) {
   ordered_json row = describe(c);
   row["fit_rss_before_mib"] = status_mib("VmRSS");
@@ -335,6 +335,16 @@ ordered_json measure_fit(const bench::BenchCase& c, const Options& options) {
   row["fit_cancelled"] = fit.cancelled;
   row["fit_ms_per_evaluation"] = fit.evaluations ? 1000 * fit.seconds / fit.evaluations : 0.0;
   row["fit_peak_mib"] = status_mib("VmHWM");
+  // The same for the centring fit (the add-on's default), from the same skeleton.
+  reset_peak_memory();
+  fit_options.model = FitModel::centring;
+  const FitResult centring = fit_graph(c.V, c.T, c.graph.joints, c.graph.segments, fit_options);
+  row["centring_fit_seconds"] = centring.seconds;
+  row["centring_iterations"] = centring.iterations;
+  row["centring_evaluations"] = centring.evaluations;
+  row["centring_rounds"] = centring.rounds;
+  row["centring_fit_cancelled"] = centring.cancelled;
+  row["centring_fit_peak_mib"] = status_mib("VmHWM");
   return row;
 }
 

@@ -89,7 +89,7 @@ double largest_move(const Points& a, const Points& b) { return (a - b).rowwise()
 }  // namespace
 
 Points centring_fit(const Domain& domain, const Points& start, const Segments& E, double h, const FitOptions& options,
-                    const std::vector<bool>& is_fixed, const std::function<bool(int, double, double)>& observe,
+                    const std::vector<bool>& is_fixed, const std::function<bool(int, int, double, double)>& observe,
                     Samples& samples, FitResult& result) {
   const std::vector<std::vector<int>> neighbours = joint_neighbours(static_cast<int>(start.rows()), E);
   int shape_terms = 0;
@@ -98,92 +98,104 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
   const double pose_weight = options.pose_weight / static_cast<double>(start.rows());
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   Points X = start;
-  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+  std::vector<int> previous_counts;
+  int iteration = 0;
+  // Rounds as in the paper's section 4.1: the lambdas stay fixed while the fixed point runs, so that the samples
+  // move continuously with the joints; then the graph is re-sampled, until the sample counts settle.
+  for (int round = 0; round < options.max_rounds; ++round) {
     samples = sample_graph(X, E, h);
-    const Points P = sample_positions(X, E, samples);
-    const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);
-    ++result.evaluations;
+    const std::vector<int> counts = samples_per_segment(samples, static_cast<int>(E.rows()));
+    if (counts == previous_counts) break;
+    previous_counts = counts;
+    ++result.rounds;
+    for (int step = 1; step <= options.max_iterations; ++step) {
+      ++iteration;
+      const Points P = sample_positions(X, E, samples);
+      const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);
+      ++result.evaluations;
 
-    // The centring: every sample with a cell counts the same (each stands for h of bone), so that thin limbs have as
-    // much say per length as the bulk of the body.
-    NormalEquations system(X, is_fixed);
-    double value = 0;
-    const double w = 1.0 / static_cast<double>(samples.size());
-    for (std::size_t k = 0; k < samples.size(); ++k) {
-      const CellMoments& cell = cells[k];
-      if (!(cell.mass > 0)) continue;  // a sample whose cell misses the mesh pulls nowhere
-      const int i = E(samples.edge[k], 0), j = E(samples.edge[k], 1);
-      const double lambda = samples.lambda[k];
-      const Vec3 u = (X.row(j) - X.row(i)).normalized();
-      const bool terminal =
-          (lambda == 1.0 && neighbours[i].size() == 1) || (lambda == 0.0 && neighbours[j].size() == 1);
-      // A sample outside the mesh is drawn all the way to its centroid, which is inside: bones end in the body.
-      const bool outside = domain.tree && domain.tree->winding_number(domain.corners, P.row(k).transpose()) == 0;
-      const Eigen::Matrix3d projection =
-          terminal || outside ? I : Eigen::Matrix3d(I - (1 - options.axial_weight) * u * u.transpose());
-      const double wk = outside ? options.outside_weight * w : w;
-      const Vec3 c = cell.centroid_or(P.row(k).transpose());
-      system.add_residual({{i, lambda}, {j, 1 - lambda}}, projection.transpose() * projection, c, wk);
-      value += wk * (projection * (P.row(k).transpose() - c)).squaredNorm();
-    }
-    // The priors' matrix parts (their targets follow the joints, below) and the damping.
-    for (std::size_t i = 0; i < neighbours.size(); ++i)
-      for (int j : neighbours[i])
-        system.add_residual({{j, 1.0}, {static_cast<int>(i), -1.0}}, I, Vec3::Zero(), shape_weight);
-    for (Eigen::Index i = 0; i < X.rows(); ++i) {
-      system.add_residual({{static_cast<int>(i), 1.0}}, I, Vec3::Zero(), pose_weight);
-      system.add_residual({{static_cast<int>(i), 1.0}}, I, X.row(i).transpose(), options.damping);
-    }
-    value += options.shape_weight *
-             rigid_shape_energy(X, start, neighbours, best_frame(X, start, neighbours, options.local_scale));
-    system.factorise();
-
-    // With the cells fixed, alternate the local step (rotations and scale of rigid_shape.h, the similarity of the
-    // pose prior) and the linear solve, whose matrix does not depend on them, until the joints settle.
-    Points next = X;
-    for (int local = 0; local < options.local_iterations; ++local) {
-      const RigidShapeFrame frame = best_frame(next, start, neighbours, options.local_scale);
-      Eigen::VectorXd targets = system.zero_rhs();
+      // The centring: every sample with a cell counts the same (each stands for h of bone), so that thin limbs have as
+      // much say per length as the bulk of the body.
+      NormalEquations system(X, is_fixed);
+      double value = 0;
+      const double w = 1.0 / static_cast<double>(samples.size());
+      for (std::size_t k = 0; k < samples.size(); ++k) {
+        const CellMoments& cell = cells[k];
+        if (!(cell.mass > 0)) continue;  // a sample whose cell misses the mesh pulls nowhere
+        const int i = E(samples.edge[k], 0), j = E(samples.edge[k], 1);
+        const double lambda = samples.lambda[k];
+        const Vec3 u = (X.row(j) - X.row(i)).normalized();
+        const bool terminal =
+            (lambda == 1.0 && neighbours[i].size() == 1) || (lambda == 0.0 && neighbours[j].size() == 1);
+        // A sample outside the mesh is drawn all the way to its centroid, which is inside: bones end in the body.
+        const bool outside = domain.tree && domain.tree->winding_number(domain.corners, P.row(k).transpose()) == 0;
+        const Eigen::Matrix3d projection =
+            terminal || outside ? I : Eigen::Matrix3d(I - (1 - options.axial_weight) * u * u.transpose());
+        const double wk = outside ? options.outside_weight * w : w;
+        const Vec3 c = cell.centroid_or(P.row(k).transpose());
+        system.add_residual({{i, lambda}, {j, 1 - lambda}}, projection.transpose() * projection, c, wk);
+        value += wk * (projection * (P.row(k).transpose() - c)).squaredNorm();
+      }
+      // The priors' matrix parts (their targets follow the joints, below) and the damping.
       for (std::size_t i = 0; i < neighbours.size(); ++i)
         for (int j : neighbours[i])
-          system.add_target(targets, j, static_cast<int>(i),
-                            frame.scale[i] * frame.rotation[i] * (start.row(j) - start.row(i)).transpose(),
-                            shape_weight);
-      if (pose_weight > 0) {
-        const Eigen::Matrix4d similarity = Eigen::umeyama(start.transpose(), next.transpose(), true);
-        for (Eigen::Index i = 0; i < X.rows(); ++i)
-          system.add_pull(
-              targets, static_cast<int>(i),
-              similarity.topLeftCorner<3, 3>() * start.row(i).transpose() + similarity.topRightCorner<3, 1>(),
-              pose_weight);
+          system.add_residual({{j, 1.0}, {static_cast<int>(i), -1.0}}, I, Vec3::Zero(), shape_weight);
+      for (Eigen::Index i = 0; i < X.rows(); ++i) {
+        system.add_residual({{static_cast<int>(i), 1.0}}, I, Vec3::Zero(), pose_weight);
+        system.add_residual({{static_cast<int>(i), 1.0}}, I, X.row(i).transpose(), options.damping);
       }
-      const Points solved = system.solve(targets);
-      const double settled = largest_move(solved, next);
-      next = solved;
-      if (!(settled >= 0.1 * options.move_tolerance)) break;  // also leaves on NaN, caught below
-    }
-    if (!next.allFinite()) throw std::runtime_error("centring fit: a step gave non-finite joints");
+      value += options.shape_weight *
+               rigid_shape_energy(X, start, neighbours, best_frame(X, start, neighbours, options.local_scale));
+      system.factorise();
 
-    // A trust region: no joint moves farther than one sampling interval per evaluation of the cells, which keeps
-    // the fixed point from overshooting where the centroids jump.
-    double move = largest_move(next, X);
-    if (move > h) {
-      next = X + (h / move) * (next - X);
-      move = h;
+      // With the cells fixed, alternate the local step (rotations and scale of rigid_shape.h, the similarity of the
+      // pose prior) and the linear solve, whose matrix does not depend on them, until the joints settle.
+      Points next = X;
+      for (int local = 0; local < options.local_iterations; ++local) {
+        const RigidShapeFrame frame = best_frame(next, start, neighbours, options.local_scale);
+        Eigen::VectorXd targets = system.zero_rhs();
+        for (std::size_t i = 0; i < neighbours.size(); ++i)
+          for (int j : neighbours[i])
+            system.add_target(targets, j, static_cast<int>(i),
+                              frame.scale[i] * frame.rotation[i] * (start.row(j) - start.row(i)).transpose(),
+                              shape_weight);
+        if (pose_weight > 0) {
+          const Eigen::Matrix4d similarity = Eigen::umeyama(start.transpose(), next.transpose(), true);
+          for (Eigen::Index i = 0; i < X.rows(); ++i)
+            system.add_pull(
+                targets, static_cast<int>(i),
+                similarity.topLeftCorner<3, 3>() * start.row(i).transpose() + similarity.topRightCorner<3, 1>(),
+                pose_weight);
+        }
+        const Points solved = system.solve(targets);
+        const double settled = largest_move(solved, next);
+        next = solved;
+        if (!(settled >= 0.1 * options.move_tolerance)) break;  // also leaves on NaN, caught below
+      }
+      if (!next.allFinite()) throw std::runtime_error("centring fit: a step gave non-finite joints");
+
+      // A trust region: no joint moves farther than one sampling interval per evaluation of the cells, which keeps
+      // the fixed point from overshooting where the centroids jump.
+      double move = largest_move(next, X);
+      if (move > h) {
+        next = X + (h / move) * (next - X);
+        move = h;
+      }
+      bool collapsed = false;
+      for (Eigen::Index e = 0; e < E.rows() && !collapsed; ++e)
+        collapsed = !((next.row(E(e, 1)) - next.row(E(e, 0))).norm() > 1e-9 * domain.bbox_diagonal());
+      if (collapsed) {
+        result.warnings.push_back("centring fit: a step would collapse a segment; the joints before it were kept");
+        samples = sample_graph(X, E, h);
+        return X;
+      }
+      X = next;
+      if (!observe(round, iteration, value, move)) {
+        samples = sample_graph(start, E, h);
+        return start;
+      }
+      if (move < options.move_tolerance) break;
     }
-    bool collapsed = false;
-    for (Eigen::Index e = 0; e < E.rows() && !collapsed; ++e)
-      collapsed = !((next.row(E(e, 1)) - next.row(E(e, 0))).norm() > 1e-9 * domain.bbox_diagonal());
-    if (collapsed) {
-      result.warnings.push_back("centring fit: a step would collapse a segment; the joints before it were kept");
-      break;
-    }
-    X = next;
-    if (!observe(iteration, value, move)) {
-      samples = sample_graph(start, E, h);
-      return start;
-    }
-    if (move < options.move_tolerance) break;
   }
   samples = sample_graph(X, E, h);
   return X;

@@ -207,14 +207,14 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   Points joints = rest;
   Samples samples = sample_graph(joints, E, h);
   if (options.model == FitModel::centring) {
-    const auto observe = [&](int iteration, double value, double move) {
+    const auto observe = [&](int round, int iteration, double value, double move) {
       ++result.iterations;
       result.energy_history.push_back(value / (units.scale * units.scale));
       result.gradient_norm_history.push_back(move / units.scale);
-      if (options.progress && !options.progress(0, iteration, result.energy_history.back())) result.cancelled = true;
+      if (options.progress && !options.progress(round, iteration, result.energy_history.back()))
+        result.cancelled = true;
       return !result.cancelled;
     };
-    result.rounds = 1;
     if (!free_joints.empty()) joints = centring_fit(domain, rest, E, h, options, is_fixed, observe, samples, result);
   } else if (options.align && options.fixed_joints.empty()) {
     joints = fit_in_rounds(domain, joints, rest, E, h, options, units, result, samples,

@@ -97,7 +97,9 @@ TEST(centring_fit, a_turned_l_template_lands_in_the_arms_of_the_l_solid) {
                        Eigen::RowVector3d(1.1, 1.05, 0.45);
   Segments E(2, 2);
   E << 0, 1, 1, 2;
-  const FitResult fit = fit_graph(mesh.V, mesh.T, start, E, centring());
+  FitOptions options = centring();
+  options.move_tolerance = 1e-4;  // turning back is slow; the default 1e-3 stops 0.1 short of the arms' axes
+  const FitResult fit = fit_graph(mesh.V, mesh.T, start, E, options);
   EXPECT_NEAR(fit.joints(0, 0), 0.5, 0.08);  // the arm along y is centred in x and z
   EXPECT_NEAR(fit.joints(2, 1), 0.5, 0.08);  // the arm along x in y and z
   for (Eigen::Index j = 0; j < 3; ++j) EXPECT_NEAR(fit.joints(j, 2), 0.5, 0.02) << "joint " << j;

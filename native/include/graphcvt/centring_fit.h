@@ -19,13 +19,14 @@
 
 namespace graphcvt {
 
-// Runs the fixed point from `start` (normalised units: bbox diagonal 1) until no joint moves more than
-// options.move_tolerance or options.max_iterations is reached; the rest shape is `start`. `observe(iteration,
-// C, largest move)` is called after each iteration; returning false cancels (the start is returned). Counts
-// evaluations and adds warnings to `result`.
+// Runs the fixed point from `start` (normalised units: bbox diagonal 1) in rounds of fixed lambdas (re-sampled
+// between rounds until the sample counts settle, at most options.max_rounds), each until no joint moves more than
+// options.move_tolerance or options.max_iterations is reached; the rest shape is `start`. `observe(round,
+// iteration, C, largest move)` is called after each iteration; returning false cancels (the start is returned).
+// Counts rounds and evaluations and adds warnings to `result`.
 // @returns the joints; `samples` ends as those of the returned joints
 Points centring_fit(const Domain& domain, const Points& start, const Segments& E, double h, const FitOptions& options,
-                    const std::vector<bool>& is_fixed, const std::function<bool(int, double, double)>& observe,
+                    const std::vector<bool>& is_fixed, const std::function<bool(int, int, double, double)>& observe,
                     Samples& samples, FitResult& result);
 
 }  // namespace graphcvt

@@ -42,7 +42,7 @@ struct FitOptions {
                                       // limbs turn (a template in another pose), 1 holds a rig that already
                                       // stands as the character does
   double damping = 1e-3;              // centring: eps, weight of staying where the last iteration ended
-  double move_tolerance = 1e-4;       // centring: stop when no joint moves farther (normalised units)
+  double move_tolerance = 1e-3;       // centring: stop when no joint moves farther (normalised units)
   int local_iterations = 30;          // centring: rotation/scale and joint updates per evaluation of the cells
   ClipMethod method = ClipMethod::fast;
   int threads = 0;  // 0 = all cores

@@ -136,7 +136,8 @@ TEST(fit, outputs_are_consistent) {
 
 // A real character with its own rig, scaled by 0.85 about its bbox centre and jittered by 2% of the diagonal:
 // the fit finishes with finite bones inside the mesh's bbox, lowers F, and labels every vertex with a fitted bone.
-// (It does not yet bring the joints back closer to the artist's: see docs/accuracy.md for the measured drift.)
+// (The paper's energy does not bring the joints back closer to the artist's, docs/accuracy.md; the centring fit
+// does, tests/python/test_self_cases.py.)
 TEST(fit, real_characters_scaled_and_jittered_rigs_fit_cleanly) {
   if (data_dir().empty()) GTEST_SKIP() << "shared character data not found";
   for (const std::string name : {"Animated_Men_Characters_-_Feb_2019__Male_Casual",

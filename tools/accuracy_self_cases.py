@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
-"""Self cases of docs/accuracy.md: each character's own rig, scaled 0.85 about its bbox centre and every bone end
-moved by 2% of the bbox diagonal D (seeded by the character's name), fitted back; J = mean distance of the weight-carrying bones' heads
-to the artist's, in % of D, before and after.
+"""Self and cross cases of docs/accuracy.md. Self: each character's own rig, scaled 0.85 about its bbox centre and
+every bone end moved by 2% of the bbox diagonal D (seeded by the character's name), fitted back. Cross (--cross):
+the rig of the next character (in name order) that shares the skeleton, mapped by the per-axis affine map between
+the two meshes' bounding boxes. J = mean distance of the weight-carrying bones' heads to the artist's, in % of D,
+before and after; J5 = share of them within 5% of D; S = share of vertices whose bone is the artist's heaviest.
 
-    /usr/bin/python3 tools/accuracy_self_cases.py [--gamma G] [--keep-shape] [--data DIR] [NAME ...]
+    /usr/bin/python3 tools/accuracy_self_cases.py [--cross] [--model paper|centring] [--pose-weight W]
+                                                  [--gamma G] [--keep-shape] [--data DIR] [NAME ...]
 
 Bones whose skin weights sum to zero are not fitted (they follow their fitted ancestor); a fitted bone with no
 fitted ancestor is hung from the nearest end of an already placed fitted bone. Needs build/python."""
@@ -64,8 +67,57 @@ def perturbed(bones, V, rng):
         moved[b["name"]] = b
 
 
+def skeleton_signature(path):
+    """The bone names and parents: characters with the same signature share a skeleton (cross cases)."""
+    joints = json.loads(path.read_text())["joints"]
+    return tuple((j["name"], None if j["parent"] is None else joints[j["parent"]]["name"]) for j in joints)
+
+
+def bbox_mapped(bones, source_V, target_V):
+    """The per-axis affine map between the two meshes' bounding boxes, applied to every bone end."""
+    lo, hi, to_lo, to_hi = source_V.min(0), source_V.max(0), target_V.min(0), target_V.max(0)
+    scale = (to_hi - to_lo) / np.where(hi > lo, hi - lo, 1)
+    for b in bones:
+        for end in ("head", "tail"):
+            b[end] = list(to_lo + (np.array(b[end]) - lo) * scale)
+
+
+def heaviest_bone(path):
+    """Per vertex, the name of the bone with the largest skin weight (None for a vertex with no weight)."""
+    d = json.loads(path.read_text())
+    names = [j["name"] for j in d["joints"]]
+    return [names[max(w, key=lambda jw: jw[1])[0]] if w else None for w in d["skin"]["weights"]]
+
+
+def cases(args, names):
+    """(target, starting bones) per case: self cases, or cross cases from the next character sharing the skeleton."""
+    if not args.cross:
+        for name in names:
+            V, _ = graphcvt.read_mesh(str(args.data / f"{name}.obj"))
+            start = [dict(b) for b in artist_bones(args.data / f"{name}.json")[0]]
+            hang_floating_bones(start)
+            perturbed(start, V, np.random.default_rng(zlib.crc32(name.encode())))  # seeded per character
+            yield name, name, start
+        return
+    groups = {}
+    for name in names:
+        groups.setdefault(skeleton_signature(args.data / f"{name}.json"), []).append(name)
+    for group in groups.values():
+        for k, name in enumerate(group):
+            if len(group) < 2:
+                continue
+            source = group[(k + 1) % len(group)]
+            start = [dict(b) for b in artist_bones(args.data / f"{source}.json")[0]]  # fit: the source's weighted
+            hang_floating_bones(start)
+            bbox_mapped(start, graphcvt.read_mesh(str(args.data / f"{source}.obj"))[0],
+                        graphcvt.read_mesh(str(args.data / f"{name}.obj"))[0])
+            yield name, source, start
+
+
 def main():
     parser = argparse.ArgumentParser()
+    parser.add_argument("--cross", action="store_true",
+                        help="cross cases: the next character sharing the skeleton, mapped by the bboxes")
     parser.add_argument("--gamma", type=float, default=0.02)
     parser.add_argument("--keep-shape", action="store_true")
     parser.add_argument("--model", default="paper", choices=["paper", "centring"])
@@ -77,27 +129,45 @@ def main():
     parser.add_argument("names", nargs="*")
     args = parser.parse_args()
     names = args.names or sorted(p.stem for p in args.data.glob("*.obj"))
-    starts, ends = [], []
-    for name in names:
+    starts, ends, within, shares, failures = [], [], [], [], 0
+    for name, source, start in cases(args, names):
         V, T = graphcvt.read_mesh(str(args.data / f"{name}.obj"))
         truth, weighted = artist_bones(args.data / f"{name}.json")
-        start = [dict(b) for b in truth]
-        hang_floating_bones(start)
-        perturbed(start, V, np.random.default_rng(zlib.crc32(name.encode())))  # seeded per character
         diagonal = np.linalg.norm(V.max(0) - V.min(0))
-        heads = lambda placed: np.mean([np.linalg.norm(np.subtract(placed[t["name"]], t["head"])) / diagonal
-                                        for t, w in zip(truth, weighted) if w])
-        before = heads({b["name"]: b["head"] for b in start})
-        r = graphcvt.fit_bones(V, T, start, gamma=args.gamma, keep_rest_shape=args.keep_shape, threads=1,
-                               model=args.model, shape_weight=args.shape_weight, axial_weight=args.axial_weight, pose_weight=args.pose_weight,
-                               max_iterations=args.max_iterations)
-        after = heads({n: head for n, (head, tail) in r["bones"].items()})
-        starts.append(before)
-        ends.append(after)
-        print(f"{name[-60:]:60s} {100 * before:6.2f} -> {100 * after:6.2f}  {r['seconds']:.1f}s", flush=True)
+
+        def distances(placed):
+            return np.array([np.linalg.norm(np.subtract(placed[t["name"]], t["head"])) / diagonal
+                             for t, w in zip(truth, weighted) if w])
+
+        before = distances({b["name"]: b["head"] for b in start})
+        try:
+            r = graphcvt.fit_bones(V, T, start, gamma=args.gamma, keep_rest_shape=args.keep_shape, threads=1,
+                                   model=args.model, shape_weight=args.shape_weight, axial_weight=args.axial_weight,
+                                   pose_weight=args.pose_weight, max_iterations=args.max_iterations)
+        except (ValueError, RuntimeError) as error:
+            failures += 1
+            print(f"{name[-60:]:60s} failed: {error}", flush=True)
+            continue
+        after = distances({n: head for n, (head, tail) in r["bones"].items()})
+        labels = [r["bone_names"][k] for k in r["vertex_labels"]]
+        artist = heaviest_bone(args.data / f"{name}.json")
+        share = np.mean([ours == theirs for ours, theirs in zip(labels, artist) if theirs is not None])
+        starts.append(before.mean())
+        ends.append(after.mean())
+        within.append(np.mean(after <= 0.05))
+        shares.append(share)
+        print(f"{name[-60:]:60s} {100 * before.mean():6.2f} -> {100 * after.mean():6.2f}  {r['seconds']:.1f}s"
+              f"  J5 {100 * within[-1]:5.1f}%  S {100 * share:5.1f}%" + (f"  from {source}" if source != name else ""),
+              flush=True)
     better = sum(e < s for s, e in zip(starts, ends))
     print(f"closer than the start: {better} of {len(ends)}; mean J {100 * np.mean(starts):.2f}% -> "
-          f"{100 * np.mean(ends):.2f}%, median end {100 * np.median(ends):.2f}%")
+          f"{100 * np.mean(ends):.2f}%, median end {100 * np.median(ends):.2f}%; mean J5 {100 * np.mean(within):.1f}%, "
+          f"mean S {100 * np.mean(shares):.1f}%; failures {failures}")
+    far = [(s, e) for s, e in zip(starts, ends) if s >= 0.03]
+    if far:
+        print(f"starting at 3% or more: {len(far)} cases, mean J {100 * np.mean([s for s, _ in far]):.2f}% -> "
+              f"{100 * np.mean([e for _, e in far]):.2f}% (x{np.mean([e for _, e in far]) / np.mean([s for s, _ in far]):.2f}); "
+              f"ending more than 0.5 points of D worse than the start: {sum(e > s + 0.005 for s, e in zip(starts, ends))}")
 
 
 if __name__ == "__main__":

@@ -8,8 +8,9 @@ the characters of shared/data (issue 5's segmentation figures, docs/accuracy.md)
 Per character: the mesh is built from NAME.obj (vertex order kept, so the artist's weights apply), an armature from
 NAME.json's joints with use_deform only on the bones that carry skin weight, and bone heat is run. S = share of
 vertices whose heaviest bone is the artist's heaviest; bone heat fails on a mesh when it leaves vertices without any
-weight. Ours: every vertex goes to the weighted bone of its nearest sample (h = 0.02 of the diagonal, the fit's
-sampling), the segmentation graphcvt.fit_bones returns, here for the artist's own joints."""
+weight. Ours: graphcvt.segment_labels, the segmentation the fit returns (each vertex to the bone of its nearest
+sample; samples every 0.02 of the diagonal), here for the artist's own joints (each weighted bone a segment of its
+own)."""
 import argparse
 import json
 import pathlib
@@ -71,23 +72,13 @@ def heaviest_groups(body, names):
     return best
 
 
-def nearest_sample_bones(V, joints, weighted, h):
-    """Per vertex, the weighted bone of its nearest sample (samples every h along each weighted bone)."""
-    points, owner = [], []
-    for k, (j, w) in enumerate(zip(joints, weighted)):
-        if not w or j["tail"] is None:
-            continue
-        head, tail = np.array(j["head"]), np.array(j["tail"])
-        count = max(1, int(np.ceil(np.linalg.norm(tail - head) / h)))
-        for t in np.linspace(0, 1, count + 1):
-            points.append(head + t * (tail - head))
-            owner.append(k)
-    points, owner = np.array(points), np.array(owner)
-    best = np.empty(len(V), dtype=int)
-    for start in range(0, len(V), 4096):
-        chunk = V[start:start + 4096]
-        best[start:start + 4096] = owner[((chunk[:, None] - points[None]) ** 2).sum(axis=2).argmin(axis=1)]
-    return best
+def our_bones(graphcvt, V, T, joints, weighted, h):
+    """Per vertex, the weighted bone graphcvt's segmentation gives it, with the artist's joints as they are."""
+    bones = [k for k, (j, w) in enumerate(zip(joints, weighted))
+             if w and j["tail"] is not None and np.linalg.norm(np.subtract(j["tail"], j["head"])) > 1e-9]
+    X = np.array([end for k in bones for end in (joints[k]["head"], joints[k]["tail"])])
+    E = np.arange(2 * len(bones)).reshape(-1, 2)
+    return np.array(bones)[graphcvt.segment_labels(V, T, X, E, h)]
 
 
 def main():
@@ -116,7 +107,7 @@ def main():
         bpy.ops.object.parent_set(type='ARMATURE_AUTO')
         heat_seconds = time.monotonic() - start
         heat = heaviest_groups(body, made)
-        ours = nearest_sample_bones(V, joints, weighted, 0.02 * np.linalg.norm(V.max(0) - V.min(0)))
+        ours = our_bones(graphcvt, V, T, joints, weighted, 0.02 * np.linalg.norm(V.max(0) - V.min(0)))
         row = {"character": name, "vertices": len(V),
                "heat_unweighted": int((heat < 0).sum()), "heat_failed": bool((heat < 0).any()),
                "heat_S": float(np.mean(heat[scored] == truth[scored])), "heat_seconds": heat_seconds,

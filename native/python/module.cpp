@@ -21,6 +21,7 @@
 #include "graphcvt/graph.h"
 #include "graphcvt/mesh_io.h"
 #include "graphcvt/sampling.h"
+#include "graphcvt/vertex_labels.h"
 
 namespace py = pybind11;
 using namespace graphcvt;
@@ -199,6 +200,26 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("X"), py::arg("E"), py::arg("h"),
       "Samples every h along each segment (section 4.1): returns (sample_edge, sample_lambda), "
       "p = lambda x_i + (1 - lambda) x_j.");
+
+  m.def(
+      "segment_labels",
+      [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E, double h) {
+        const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
+        const Triangles triangles = to_indices<Triangles>(T, "T");
+        const Segments segments = to_indices<Segments>(E, "E");
+        const Samples samples = sample_graph(joints, segments, h);
+        const Points P = sample_positions(joints, segments, samples);
+        validate_soup(vertices, triangles);
+        std::vector<int> labels;
+        {
+          py::gil_scoped_release release;
+          for (int sample : nearest_sample(vertices, P)) labels.push_back(samples.edge[sample]);
+        }
+        return to_numpy(labels);
+      },
+      py::arg("V"), py::arg("T"), py::arg("X"), py::arg("E"), py::arg("h"),
+      "The segmentation fit() returns, for the graph as it is: per vertex, the segment of its nearest sample (samples "
+      "every h, section 4.1).");
 
   m.def(
       "energy",

@@ -142,3 +142,15 @@ def test_results_identical_for_one_and_two_threads(slab, chain):
     a, b = graphcvt.fit(V, T, X, E, threads=1), graphcvt.fit(V, T, X, E, threads=2)
     np.testing.assert_array_equal(a.joints, b.joints)
     np.testing.assert_array_equal(a.energy_history, b.energy_history)
+
+
+def test_segment_labels_give_each_vertex_its_nearest_samples_segment():
+    V1, T1 = box([0, 0, 0], [1, 2, 1])
+    V2, T2 = box([3, 0, 0], [4, 2, 1])
+    V, T = np.vstack([V1, V2]), np.vstack([T1, T2 + len(V1)])
+    X = np.array([[0.5, 0.2, 0.5], [0.5, 1.8, 0.5], [3.5, 0.2, 0.5], [3.5, 1.8, 0.5]])
+    E = np.array([[0, 1], [2, 3]])
+    labels = graphcvt.segment_labels(V, T, X, E, 0.1)
+    assert labels.tolist() == [0] * len(V1) + [1] * len(V2)
+    with pytest.raises(ValueError, match="out of range"):
+        graphcvt.segment_labels(V, T + 100, X, E, 0.1)

@@ -1,6 +1,7 @@
 """Issue 2's self cases on real characters: each one's own rig, scaled by 0.85 about its bbox centre and every bone
 end moved by 2% of the bbox diagonal (tools/accuracy_self_cases.py, seeded per character), is fitted back closer to
 the artist's joints than it started by the centring fit. The paper's energy does not do this (docs/accuracy.md)."""
+import os
 import pathlib
 import sys
 import zlib
@@ -14,7 +15,7 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "tools"))
 import accuracy_self_cases as cases  # noqa: E402
 
-DATA = REPO.parent / "shared" / "data" / "quaternius"
+DATA = pathlib.Path(os.environ.get("GRAPHCVT_DATA_DIR", REPO.parent / "shared" / "data" / "quaternius"))
 # A human, a quadruped, a bird, a biped dinosaur, a monster and a fish: the kinds of docs/accuracy.md.
 CHARACTERS = ["Animated_Men_Characters_-_Feb_2019__Male_Casual", "Farm_Animals_Animated__-_Jun_2018__Horse",
               "Animals_Pack_-_Oct_2016__Chick", "Dinosaur_Animated_Pack_-_Dec_2018__Trex",

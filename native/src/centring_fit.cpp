@@ -86,6 +86,34 @@ class NormalEquations {
 
 double largest_move(const Points& a, const Points& b) { return (a - b).rowwise().norm().maxCoeff(); }
 
+// Bones end inside the body: a joint the fit leaves outside the mesh (winding number 0) moves towards the centroid
+// of its nearest sample's cell, just past the point where that path enters the mesh (found by bisection).
+void move_joints_inside(const Domain& domain, const Segments& E, const Samples& samples, const FitOptions& options,
+                        const std::vector<bool>& is_fixed, Points& X) {
+  const auto inside = [&](const Vec3& y) { return domain.tree->winding_number(domain.corners, y) != 0; };
+  std::vector<int> outside;
+  for (Eigen::Index j = 0; j < X.rows(); ++j)
+    if (!is_fixed[j] && !inside(X.row(j).transpose())) outside.push_back(static_cast<int>(j));
+  if (outside.empty()) return;
+  const Points P = sample_positions(X, E, samples);
+  const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);
+  for (int j : outside) {
+    int nearest = -1;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const int e = samples.edge[k];
+      if ((E(e, 0) != j && E(e, 1) != j) || !(cells[k].mass > 0)) continue;
+      if (nearest < 0 || (P.row(k) - X.row(j)).squaredNorm() < (P.row(nearest) - X.row(j)).squaredNorm())
+        nearest = static_cast<int>(k);
+    }
+    if (nearest < 0) continue;
+    const Vec3 from = X.row(j), to = cells[nearest].centroid_or(from);
+    if (!inside(to)) continue;
+    double out = 0, in = 1;  // the path from -> to is outside at `out` and inside at `in`
+    for (int step = 0; step < 30; ++step) (inside(from + 0.5 * (out + in) * (to - from)) ? in : out) = 0.5 * (out + in);
+    X.row(j) = (from + std::min(1.0, in + 0.02) * (to - from)).transpose();
+  }
+}
+
 }  // namespace
 
 Points centring_fit(const Domain& domain, const Points& start, const Segments& E, double h, const FitOptions& options,
@@ -198,6 +226,7 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
     }
   }
   samples = sample_graph(X, E, h);
+  if (domain.tree) move_joints_inside(domain, E, samples, options, is_fixed, X);
   return X;
 }
 

@@ -105,6 +105,21 @@ TEST(centring_fit, a_turned_l_template_lands_in_the_arms_of_the_l_solid) {
   for (Eigen::Index j = 0; j < 3; ++j) EXPECT_NEAR(fit.joints(j, 2), 0.5, 0.02) << "joint " << j;
 }
 
+// The corner of this bent template starts outside the L solid, in its missing quarter; the fit ends with every
+// joint inside.
+TEST(centring_fit, joints_end_inside_the_mesh) {
+  Points X(3, 3);
+  X << 0.5, 1.8, 0.5, 1.45, 1.45, 0.5, 1.8, 0.5, 0.5;
+  Segments E(2, 2);
+  E << 0, 1, 1, 2;
+  const FitResult fit = fit_graph(l_solid().V, l_solid().T, X, E, centring());
+  for (Eigen::Index j = 0; j < 3; ++j) {
+    const Vec3 x = fit.joints.row(j);
+    const bool in_l = (x.array() > 0).all() && x.z() < 1 && ((x.x() < 2 && x.y() < 1) || (x.x() < 1 && x.y() < 2));
+    EXPECT_TRUE(in_l) << "joint " << j << ": " << x.transpose();
+  }
+}
+
 TEST(centring_fit, fixed_joints_do_not_move) {
   const auto [mesh, X, E] = bent_chain_in_l_solid();
   FitOptions options = centring();

@@ -23,7 +23,8 @@ namespace graphcvt {
 // between rounds until the sample counts settle, at most options.max_rounds), each until no joint moves more than
 // options.move_tolerance or options.max_iterations is reached; the rest shape is `start`. `observe(round,
 // iteration, C, largest move)` is called after each iteration; returning false cancels (the start is returned).
-// Counts rounds and evaluations and adds warnings to `result`.
+// Counts rounds and evaluations and adds warnings to `result`. On a closed soup, a free joint left outside the mesh
+// is then moved just inside, towards the centroid of its nearest sample's cell: bones end in the body.
 // @returns the joints; `samples` ends as those of the returned joints
 Points centring_fit(const Domain& domain, const Points& start, const Segments& E, double h, const FitOptions& options,
                     const std::vector<bool>& is_fixed, const std::function<bool(int, int, double, double)>& observe,

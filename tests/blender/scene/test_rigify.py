@@ -33,12 +33,8 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
     ends = bs.world_ends(metarig)
     names = fitted
     points = np.array([end for name in names for end in ends[name]])
-    # Inside: the end itself, or a point 0.5% of the height from it along an axis (the toes lie on the sole, and
-    # the fit leaves them within 0.2% of the height under it: docs/accuracy.md).
-    height = V[:, 2].max() - V[:, 2].min()
-    steps = np.vstack([np.zeros(3), np.eye(3), -np.eye(3)]) * 0.005 * height
-    winding = bs.winding_numbers((points[:, None] + steps[None]).reshape(-1, 3), V, T).reshape(len(names), 2, -1)
-    outside = [name for name, w in zip(names, winding) if (~(w >= 0.5).any(axis=1)).any()]
+    winding = bs.winding_numbers(points, V, T).reshape(-1, 2)
+    outside = [name for name, w in zip(names, winding) if (w < 0.5).any()]
     assert not outside, f"bone ends outside the mesh: {outside}"
     width = V[:, 0].max() - V[:, 0].min()
     for name, (head, tail) in ends.items():

@@ -1,9 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The operator: fit the selected armature into the selected meshes.
 
-From a script (execute) the fit runs in the calling thread. From the UI (invoke) it runs in a worker thread; a
-fit that takes longer than a second turns modal, shows its progress and can be cancelled with Esc. Nothing is
-written until the fit has finished, so a cancelled or failed fit leaves the scene as it was."""
+From a script (execute) the fit runs in the calling thread. From the UI (invoke) it runs in a worker thread under
+a modal handler, which writes the result when the fit is done (so that Blender's undo step holds the whole
+operation, however quick the fit); a fit that takes longer than a second shows its progress and can be cancelled
+with Esc. Nothing is written until the fit has finished, so a cancelled or failed fit leaves the scene as it
+was."""
+
+import time
 
 import bpy
 
@@ -17,7 +21,7 @@ from .scene_read import pick_armature, pick_meshes
 # scene cannot change under the fit.
 _NAVIGATION = {'MIDDLEMOUSE', 'WHEELUPMOUSE', 'WHEELDOWNMOUSE', 'TRACKPADPAN', 'TRACKPADZOOM', 'MOUSEROTATE',
                'MOUSEMOVE', 'INBETWEEN_MOUSEMOVE', 'NDOF_MOTION'}
-_TURN_MODAL_AFTER = 1.0  # seconds
+_SHOW_PROGRESS_AFTER = 1.0  # seconds
 
 
 class OBJECT_OT_cvt_fit_armature(bpy.types.Operator):
@@ -56,13 +60,11 @@ tessellation of the bones), and give each mesh vertex to the bone that fits it""
             return self._fail(context, error)
         self._job = self._prepared.job()
         self._job.start()
-        if self._job.wait(_TURN_MODAL_AFTER):
-            return self._finish(context)
+        self._started = time.monotonic()
+        self._showing = False
         wm = context.window_manager
-        self._timer = wm.event_timer_add(0.1, window=context.window)
-        wm.progress_begin(0, 100)
+        self._timer = wm.event_timer_add(0.05, window=context.window)
         wm.modal_handler_add(self)
-        self._show_progress(context)
         return {'RUNNING_MODAL'}
 
     def modal(self, context, event):
@@ -72,7 +74,8 @@ tessellation of the bones), and give each mesh vertex to the bone that fits it""
             if self._job.done:
                 self._end_modal(context)
                 return self._finish(context)
-            self._show_progress(context)
+            if time.monotonic() - self._started > _SHOW_PROGRESS_AFTER:
+                self._show_progress(context)
         if event.type in _NAVIGATION:
             return {'PASS_THROUGH'}
         return {'RUNNING_MODAL'}
@@ -85,6 +88,9 @@ tessellation of the bones), and give each mesh vertex to the bone that fits it""
         self._guard.restore(context)
 
     def _show_progress(self, context):
+        if not self._showing:
+            context.window_manager.progress_begin(0, 100)
+            self._showing = True
         job = self._job
         context.window_manager.progress_update(int(99 * job.fraction))
         state = "cancelling" if job.cancelled else "Esc to cancel"
@@ -94,8 +100,9 @@ tessellation of the bones), and give each mesh vertex to the bone that fits it""
     def _end_modal(self, context):
         wm = context.window_manager
         wm.event_timer_remove(self._timer)
-        wm.progress_end()
-        context.workspace.status_text_set(None)
+        if self._showing:
+            wm.progress_end()
+            context.workspace.status_text_set(None)
 
     def _finish(self, context):
         job = self._job

@@ -47,7 +47,7 @@ def steps():
         bpy.ops.ed.undo_push(message="set-up")  # what the UI does after each of the user's steps
 
     with bpy.context.temp_override(**override):
-        # The paper's energy at these samplings takes longer than a second: both fits turn modal.
+        # The paper's energy at this sampling takes longer than a second: time to press Esc.
         results["slow_invoke"] = sorted(bpy.ops.object.cvt_fit_armature('INVOKE_DEFAULT', sampling=0.003,
                                                                           bones='SELECTED', model='PAPER'))
     yield 0.5
@@ -62,8 +62,9 @@ def steps():
     results["registered_after_cancel"] = [op.bl_idname for op in bpy.context.window_manager.operators]
 
     with bpy.context.temp_override(**override):
+        # The default fit, well under a second: it too finishes in the modal handler, inside one undo step.
         results["invoke"] = sorted(bpy.ops.object.cvt_fit_armature('INVOKE_DEFAULT', sampling=0.01,
-                                                                     bones='SELECTED', model='PAPER'))
+                                                                     bones='SELECTED'))
     start = time.monotonic()
     while fitting() and time.monotonic() - start < 120:
         yield 0.2

@@ -23,7 +23,8 @@ def test_modal_fit_cancels_with_esc_finishes_and_undoes_in_one_step(package_file
     assert out.exists(), completed.stdout[-2000:] + completed.stderr[-2000:]
     results = json.loads(out.read_text())
     assert "error" not in results, results["error"]
-    assert results["slow_invoke"] == ["RUNNING_MODAL"]  # longer than a second: modal, in a worker thread
+    assert results["slow_invoke"] == ["RUNNING_MODAL"]  # in a worker thread, under a modal handler
+    assert results["invoke"] == ["RUNNING_MODAL"]       # a quick fit too
     assert results["fitting_in_worker"]
     assert results["cancel_unchanged"]                   # Esc: nothing written
     assert results["registered_after_cancel"] == []

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""The paper's Fig. 5 and Fig. 6 from our own runs (docs/accuracy.md, "The paper's figures").
+
+    /usr/bin/python3 tools/paper_figures.py [--out docs]
+
+Fig. 5: the 5-joint chain in a thin slab (the 3D stand-in for the paper's 2D example), fitted with the paper's energy
+without regularisation (it zig-zags, lowering G~) and with gamma = 0.15 (straight), with each sample's clipped cell
+shown by its centroid. Fig. 6: the same chain for gamma from 0 to 0.15. Needs build/python."""
+import argparse
+import pathlib
+import sys
+
+import numpy as np
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "build" / "python"))
+import graphcvt  # noqa: E402
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def box(lo, hi):
+    """Axis-aligned box [lo, hi] as (V, T), outward faces."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    V = np.array([[hi[0] if i & 1 else lo[0], hi[1] if i & 2 else lo[1], hi[2] if i & 4 else lo[2]] for i in range(8)])
+    quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    return V, np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))], dtype=np.int32)
+
+
+SLAB = box([0, 0, 0], [4, 2, 0.2])
+CHAIN = np.array([[0.5, 1.0, 0.1], [1.25, 1.1, 0.1], [2.0, 0.9, 0.1], [2.75, 1.1, 0.1], [3.5, 1.0, 0.1]])
+EDGES = np.array([[0, 1], [1, 2], [2, 3], [3, 4]])
+
+
+def draw(ax, fit, title):
+    ax.add_patch(plt.Rectangle((0, 0), 4, 2, fill=False, color="0.6"))
+    ax.scatter(fit.sample_centroid[:, 0], fit.sample_centroid[:, 1], s=6, c="0.5", label="cell centroids")
+    ax.plot(fit.joints[:, 0], fit.joints[:, 1], "-o", color="tab:red", ms=4)
+    ax.set_title(title, fontsize=9)
+    ax.set_aspect("equal")
+    ax.set_xlim(-0.1, 4.1)
+    ax.set_ylim(-0.1, 2.1)
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--out", type=pathlib.Path, default=REPO / "docs")
+    out = parser.parse_args().out
+    V, T = SLAB
+    figure, axes = plt.subplots(1, 3, figsize=(12, 2.6))
+    axes[0].add_patch(plt.Rectangle((0, 0), 4, 2, fill=False, color="0.6"))
+    axes[0].plot(CHAIN[:, 0], CHAIN[:, 1], "-o", color="tab:blue", ms=4)
+    axes[0].set_title("(a) input", fontsize=9)
+    axes[0].set_aspect("equal")
+    axes[0].set_xticks([])
+    axes[0].set_yticks([])
+    for ax, gamma, label in ((axes[1], 0.0, "(b) no regularisation"), (axes[2], 0.15, "(c) gamma = 0.15")):
+        fit = graphcvt.fit(V, T, CHAIN, EDGES, gamma=gamma, threads=1)
+        draw(ax, fit, f"{label}: F = {fit.energy_history[-1]:.4g}")
+    figure.tight_layout()
+    figure.savefig(out / "fig5_chain.png", dpi=110)
+    gammas = [0.0, 0.01, 0.02, 0.05, 0.1, 0.15]
+    figure, axes = plt.subplots(2, 3, figsize=(12, 5))
+    for ax, gamma in zip(axes.ravel(), gammas):
+        draw(ax, graphcvt.fit(V, T, CHAIN, EDGES, gamma=gamma, threads=1), f"gamma = {gamma}")
+    figure.tight_layout()
+    figure.savefig(out / "fig6_gamma.png", dpi=110)
+    print(f"wrote {out / 'fig5_chain.png'} and {out / 'fig6_gamma.png'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -5,7 +5,9 @@
 
 Fig. 5: the 5-joint chain in a thin slab (the 3D stand-in for the paper's 2D example), fitted with the paper's energy
 without regularisation (it zig-zags, lowering G~) and with gamma = 0.15 (straight), with each sample's clipped cell
-shown by its centroid. Fig. 6: the same chain for gamma from 0 to 0.15. Needs build/python."""
+shown by its centroid. Fig. 6: the same chain for gamma from 0 to 0.15. Fig. 10's table: the bundled human's own
+rig (its weight-carrying bones) fitted with h = 0.03 ... 0.01 of the diagonal, both models: final samples,
+iterations, seconds (single thread), printed as markdown. Needs build/python."""
 import argparse
 import pathlib
 import sys
@@ -70,6 +72,26 @@ def main():
     figure.tight_layout()
     figure.savefig(out / "fig6_gamma.png", dpi=110)
     print(f"wrote {out / 'fig5_chain.png'} and {out / 'fig6_gamma.png'}")
+    sampling_table()
+
+
+def sampling_table():
+    """Fig. 10's table on the bundled human (tests/data/Male_Casual)."""
+    sys.path.insert(0, str(REPO / "tools"))
+    from accuracy_self_cases import artist_bones, hang_floating_bones
+
+    V, T = graphcvt.read_mesh(str(REPO / "tests" / "data" / "Male_Casual.obj"))
+    bones, _ = artist_bones(REPO / "tests" / "data" / "Male_Casual.json")
+    hang_floating_bones(bones)
+    print("| h | paper: samples | iterations | s | centring: samples | iterations | s |")
+    print("|---|---|---|---|---|---|---|")
+    for h in (0.03, 0.025, 0.02, 0.015, 0.01):
+        row = [f"{h}"]
+        for model in ("paper", "centring"):
+            fit = min((graphcvt.fit_bones(V, T, bones, h_fraction=h, model=model, threads=1) for _ in range(3)),
+                      key=lambda r: r["seconds"])
+            row += [str(len(fit["samples"])), str(fit["iterations"]), f"{fit['seconds']:.3f}"]
+        print("| " + " | ".join(row) + " |")
 
 
 if __name__ == "__main__":

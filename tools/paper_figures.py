@@ -7,7 +7,10 @@ Fig. 5: the 5-joint chain in a thin slab (the 3D stand-in for the paper's 2D exa
 without regularisation (it zig-zags, lowering G~) and with gamma = 0.15 (straight), with each sample's clipped cell
 shown by its centroid. Fig. 6: the same chain for gamma from 0 to 0.15. Fig. 10's table: the bundled human's own
 rig (its weight-carrying bones) fitted with h = 0.03 ... 0.01 of the diagonal, both models: final samples,
-iterations, seconds (single thread), printed as markdown. Needs build/python."""
+iterations, seconds (single thread), printed as markdown. Fig. 11/14: the same rig fitted into the clean human and
+into a copy with its 20 smallest triangles removed (small holes) and every other triangle split through its longest edge at a random
+point (skinny triangles, T-junctions): the fitted joints over the mesh, and their largest distance. Needs
+build/python."""
 import argparse
 import pathlib
 import sys
@@ -73,6 +76,55 @@ def main():
     figure.savefig(out / "fig6_gamma.png", dpi=110)
     print(f"wrote {out / 'fig5_chain.png'} and {out / 'fig6_gamma.png'}")
     sampling_table()
+    degenerate_meshes(out)
+
+
+def damaged(V, T, rng):
+    """Small holes (the 20 smallest triangles removed), the others split at a random point of their longest edge
+    (which leaves T-junctions against the neighbours and skinny halves)."""
+    area = np.linalg.norm(np.cross(V[T[:, 1]] - V[T[:, 0]], V[T[:, 2]] - V[T[:, 0]]), axis=1)
+    smallest = set(np.argsort(area)[:20].tolist())
+    kept = [t for k, t in enumerate(T) if k not in smallest]
+    V = list(V)
+    out = []
+    for a, b, c in kept:
+        corners = [a, b, c]
+        longest = max(range(3), key=lambda e: np.linalg.norm(V[corners[e]] - V[corners[(e + 1) % 3]]))
+        p, q, r = corners[longest], corners[(longest + 1) % 3], corners[(longest + 2) % 3]
+        V.append(V[p] + rng.uniform(0.05, 0.95) * (V[q] - V[p]))
+        m = len(V) - 1
+        out += [(p, m, r), (m, q, r)]
+    return np.array(V), np.array(out, dtype=np.int32)
+
+
+def degenerate_meshes(out):
+    """Figs. 11 and 14: holes, T-junctions and skinny triangles give the same fit as the clean mesh."""
+    sys.path.insert(0, str(REPO / "tools"))
+    from accuracy_self_cases import artist_bones, hang_floating_bones
+
+    V, T = graphcvt.read_mesh(str(REPO / "tests" / "data" / "Male_Casual.obj"))
+    bones, _ = artist_bones(REPO / "tests" / "data" / "Male_Casual.json")
+    hang_floating_bones(bones)
+    W, U = damaged(V, T, np.random.default_rng(11))
+    figure, axes = plt.subplots(1, 2, figsize=(10, 5))
+    diagonal = np.linalg.norm(V.max(0) - V.min(0))
+    for ax, model in zip(axes, ("paper", "centring")):
+        clean = graphcvt.fit_bones(V, T, bones, model=model, threads=1)
+        holed = graphcvt.fit_bones(W, U, bones, model=model, threads=1)
+        gap = np.abs(np.array(clean["joints"]) - np.array(holed["joints"])).max() / diagonal
+        ax.triplot(W[:, 0], W[:, 2], U, color="0.85", lw=0.3)
+        for fit, colour, label in ((clean, "tab:blue", "clean mesh"), (holed, "tab:red", "holes + skinny")):
+            X = np.array(fit["joints"])
+            for i, j in fit["segments"]:
+                ax.plot(X[[i, j], 0], X[[i, j], 2], color=colour, lw=1.5 if colour == "tab:blue" else 0.8)
+            ax.plot([], [], color=colour, label=label)
+        ax.set_title(f"{model}: {len(U)} triangles against {len(T)}; joints differ by {100 * gap:.2f}% of D",
+                     fontsize=9)
+        ax.set_aspect("equal")
+        ax.legend(fontsize=8)
+        print(f"{model}: largest joint difference {100 * gap:.3f}% of the diagonal")
+    figure.tight_layout()
+    figure.savefig(out / "fig11_degenerate.png", dpi=110)
 
 
 def sampling_table():

@@ -55,8 +55,7 @@ TEST(rigid_shape, bending_a_joint_or_stretching_one_bone_costs_energy) {
 std::tuple<Mesh, Points, Segments> bent_chain_in_l_solid() {
   Points X(3, 3);
   X << 0.3, 1.6, 0.5, 0.5, 0.5, 0.5, 1.6, 0.3, 0.5;
-  Segments E(2, 2);
-  E << 0, 1, 1, 2;
+  const Segments E = chain(3);
   return {l_solid(), X, E};
 }
 
@@ -72,8 +71,7 @@ TEST(centring_fit, chain_in_an_elongated_box_is_centred_and_keeps_its_proportion
   const Mesh mesh = box(Vec3(-2, -0.3, -0.3), Vec3(2, 0.3, 0.3));
   Points X(3, 3);
   X << -1.1, 0.12, -0.1, 0.0, 0.1, -0.08, 1.1, 0.08, -0.06;
-  Segments E(2, 2);
-  E << 0, 1, 1, 2;
+  const Segments E = chain(3);
   const FitResult fit = fit_graph(mesh.V, mesh.T, X, E, centring());
   for (Eigen::Index j = 0; j < 3; ++j)
     EXPECT_LT(std::hypot(fit.joints(j, 1), fit.joints(j, 2)), 0.02) << "joint " << j << ": " << fit.joints.row(j);
@@ -95,8 +93,7 @@ TEST(centring_fit, a_turned_l_template_lands_in_the_arms_of_the_l_solid) {
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.25, Vec3::UnitZ()).toRotationMatrix();
   const Points start = ((X.rowwise() - Eigen::RowVector3d(1, 1, 0.5)) * turn.transpose()).rowwise() +
                        Eigen::RowVector3d(1.1, 1.05, 0.45);
-  Segments E(2, 2);
-  E << 0, 1, 1, 2;
+  const Segments E = chain(3);
   FitOptions options = centring();
   options.move_tolerance = 1e-4;  // turning back is slow; the default 1e-3 stops 0.1 short of the arms' axes
   const FitResult fit = fit_graph(mesh.V, mesh.T, start, E, options);
@@ -110,8 +107,7 @@ TEST(centring_fit, a_turned_l_template_lands_in_the_arms_of_the_l_solid) {
 TEST(centring_fit, joints_end_inside_the_mesh) {
   Points X(3, 3);
   X << 0.5, 1.8, 0.5, 1.45, 1.45, 0.5, 1.8, 0.5, 0.5;
-  Segments E(2, 2);
-  E << 0, 1, 1, 2;
+  const Segments E = chain(3);
   const FitResult fit = fit_graph(l_solid().V, l_solid().T, X, E, centring());
   for (Eigen::Index j = 0; j < 3; ++j) {
     const Vec3 x = fit.joints.row(j);
@@ -154,8 +150,7 @@ TEST(centring_fit, a_graph_far_outside_is_drawn_towards_the_mesh) {
   const Mesh mesh = box(Vec3(-1, -0.3, -0.3), Vec3(1, 0.3, 0.3));
   Points X(3, 3);
   X << 4, 3, 0, 5, 3, 0, 6, 3.5, 0;
-  Segments E(2, 2);
-  E << 0, 1, 1, 2;
+  const Segments E = chain(3);
   const FitResult far = fit_graph(mesh.V, mesh.T, X, E, centring());
   EXPECT_TRUE(far.joints.allFinite());
   EXPECT_LT(far.joints.rowwise().norm().maxCoeff(), X.rowwise().norm().minCoeff());

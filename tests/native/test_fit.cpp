@@ -16,8 +16,7 @@ TEST(fit, chain_in_an_elongated_box_ends_on_its_axis) {
   const Mesh mesh = box(Vec3(-2, -0.3, -0.3), Vec3(2, 0.3, 0.3));
   Points X(3, 3);
   X << -1.2, 0.15, -0.1, 0.1, -0.12, 0.1, 1.1, 0.1, 0.15;
-  Segments E(2, 2);
-  E << 0, 1, 1, 2;
+  const Segments E = chain(3);
   const FitResult fit = fit_graph(mesh.V, mesh.T, X, E);
   for (Eigen::Index j = 0; j < 3; ++j) {
     EXPECT_LT(std::hypot(fit.joints(j, 1), fit.joints(j, 2)), 0.02) << "joint " << j << ": " << fit.joints.row(j);
@@ -69,8 +68,7 @@ TEST(fit, figure_5_chain_zigzags_without_regularisation_and_is_straight_with_it)
   const Mesh mesh = box(Vec3(0, 0, 0), Vec3(4, 2, 0.2));
   Points X(5, 3);
   X << 0.5, 1.0, 0.1, 1.25, 1.1, 0.1, 2.0, 0.9, 0.1, 2.75, 1.1, 0.1, 3.5, 1.0, 0.1;
-  Segments E(4, 2);
-  E << 0, 1, 1, 2, 2, 3, 3, 4;
+  const Segments E = chain(5);
   FitOptions free_chain;
   free_chain.gamma = 0;
   FitOptions stiff_chain;
@@ -88,8 +86,7 @@ TEST(fit, alignment_places_and_stretches_the_whole_graph) {
   const Mesh mesh = box(Vec3(-2, -0.3, -0.3), Vec3(2, 0.3, 0.3));
   Points X(3, 3);
   X << 0.2, 0.05, 0.0, 0.6, 0.05, 0.0, 1.0, 0.05, 0.0;
-  Segments E(2, 2);
-  E << 0, 1, 1, 2;
+  const Segments E = chain(3);
   FitOptions options;
   options.align = true;
   options.move_joints = false;
@@ -104,8 +101,7 @@ TEST(fit, fixed_joints_do_not_move) {
   const Mesh mesh = l_solid();
   Points X(3, 3);
   X << 0.3, 1.6, 0.5, 0.5, 0.5, 0.5, 1.6, 0.3, 0.5;
-  Segments E(2, 2);
-  E << 0, 1, 1, 2;
+  const Segments E = chain(3);
   FitOptions options;
   options.fixed_joints = {1};
   const FitResult fit = fit_graph(mesh.V, mesh.T, X, E, options);
@@ -117,8 +113,7 @@ TEST(fit, outputs_are_consistent) {
   const Mesh mesh = l_solid();
   Points X(3, 3);
   X << 0.3, 1.6, 0.5, 0.5, 0.5, 0.5, 1.6, 0.3, 0.5;
-  Segments E(2, 2);
-  E << 0, 1, 1, 2;
+  const Segments E = chain(3);
   const FitResult fit = fit_graph(mesh.V, mesh.T, X, E);
   EXPECT_EQ(fit.samples.rows(), static_cast<Eigen::Index>(fit.sample_edge.size()));
   EXPECT_EQ(fit.vertex_labels.size(), static_cast<std::size_t>(mesh.V.rows()));

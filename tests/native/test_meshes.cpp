@@ -192,6 +192,12 @@ Mesh with_holes(const Mesh& mesh, int k) {
   return holed;
 }
 
+Segments chain(int joint_count) {
+  Segments E(joint_count - 1, 2);
+  for (int j = 0; j + 1 < joint_count; ++j) E.row(j) << j, j + 1;
+  return E;
+}
+
 Points random_points(int count, const Vec3& lo, const Vec3& hi, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0, 1);

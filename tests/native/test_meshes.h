@@ -51,6 +51,9 @@ Mesh with_skinny_triangles(const Mesh& mesh);
 // The mesh without every k-th triangle (holes).
 Mesh with_holes(const Mesh& mesh, int k);
 
+// The segments (0, 1), (1, 2), ... of a chain of `joint_count` joints.
+Segments chain(int joint_count);
+
 // Uniform random points in a box.
 Points random_points(int count, const Vec3& lo, const Vec3& hi, unsigned seed);
 

@@ -1,16 +1,19 @@
 #!/usr/bin/env python3
-"""The paper's Fig. 5 and Fig. 6 from our own runs (docs/accuracy.md, "The paper's figures").
+"""The paper's Figs. 5, 6, 9, 10 and 11 from our own runs (docs/accuracy.md, "The paper's figures").
 
-    /usr/bin/python3 tools/paper_figures.py [--out docs]
+    /usr/bin/python3 tools/paper_figures.py [--out docs] [--only fig5|fig6|fig9|fig10|fig11]
 
 Fig. 5: the 5-joint chain in a thin slab (the 3D stand-in for the paper's 2D example), fitted with the paper's energy
 without regularisation (it zig-zags, lowering G~) and with gamma = 0.15 (straight), with each sample's clipped cell
-shown by its centroid. Fig. 6: the same chain for gamma from 0 to 0.15. Fig. 10's table: the bundled human's own
-rig (its weight-carrying bones) fitted with h = 0.03 ... 0.01 of the diagonal, both models: final samples,
-iterations, seconds (single thread), printed as markdown. Fig. 11/14: the same rig fitted into the clean human and
-into a copy with its 20 smallest triangles removed (small holes) and every other triangle split through its longest edge at a random
-point (skinny triangles, T-junctions): the fitted joints over the mesh, and their largest distance. Needs
-build/python."""
+shown by its centroid. Fig. 6: the same chain for gamma from 0 to 0.15. Fig. 9: the bundled human's own rig moved as a
+whole (shifted by 8% of the diagonal D along x and along a diagonal in x/z, scaled 0.7 and 1.3, and an extreme start:
+scaled 0.4 and lifted 40% of D) and fitted back with both models, start and fitted skeletons over the mesh, and J (the
+weight-carrying bones' heads' mean distance to the artist's, in % of D) printed as markdown. Fig. 10's table: the
+bundled human's own rig (its weight-carrying bones) fitted with h = 0.03 ... 0.01 of the diagonal, both models: final
+samples, iterations, seconds (single thread), printed as markdown. Fig. 11/14: the same rig fitted into the clean human
+and into a copy with its 20 smallest triangles removed (small holes) and every other triangle split through its longest
+edge at a random point (skinny triangles, T-junctions): the fitted joints over the mesh, and their largest distance.
+--only makes one figure (default: all). Needs build/python."""
 import argparse
 import pathlib
 import sys
@@ -51,10 +54,8 @@ def draw(ax, fit, title):
     ax.set_yticks([])
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--out", type=pathlib.Path, default=REPO / "docs")
-    out = parser.parse_args().out
+def chain_figure(out):
+    """Fig. 5: the chain as given, fitted without regularisation and with gamma = 0.15."""
     V, T = SLAB
     figure, axes = plt.subplots(1, 3, figsize=(12, 2.6))
     axes[0].add_patch(plt.Rectangle((0, 0), 4, 2, fill=False, color="0.6"))
@@ -68,15 +69,31 @@ def main():
         draw(ax, fit, f"{label}: F = {fit.energy_history[-1]:.4g}")
     figure.tight_layout()
     figure.savefig(out / "fig5_chain.png", dpi=110)
+    print(f"wrote {out / 'fig5_chain.png'}")
+
+
+def gamma_sweep(out):
+    """Fig. 6: the chain fitted for gamma from 0 to 0.15."""
+    V, T = SLAB
     gammas = [0.0, 0.01, 0.02, 0.05, 0.1, 0.15]
     figure, axes = plt.subplots(2, 3, figsize=(12, 5))
     for ax, gamma in zip(axes.ravel(), gammas):
         draw(ax, graphcvt.fit(V, T, CHAIN, EDGES, gamma=gamma, threads=1), f"gamma = {gamma}")
     figure.tight_layout()
     figure.savefig(out / "fig6_gamma.png", dpi=110)
-    print(f"wrote {out / 'fig5_chain.png'} and {out / 'fig6_gamma.png'}")
-    sampling_table()
-    degenerate_meshes(out)
+    print(f"wrote {out / 'fig6_gamma.png'}")
+
+
+def main():
+    figures = {"fig5": chain_figure, "fig6": gamma_sweep, "fig9": initialisation_figure,
+               "fig10": lambda out: sampling_table(), "fig11": degenerate_meshes}
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--out", type=pathlib.Path, default=REPO / "docs")
+    parser.add_argument("--only", choices=list(figures), help="make this figure only (default: all)")
+    args = parser.parse_args()
+    for name, make in figures.items():
+        if args.only in (None, name):
+            make(args.out)
 
 
 def damaged(V, T, rng):
@@ -97,14 +114,20 @@ def damaged(V, T, rng):
     return np.array(V), np.array(out, dtype=np.int32)
 
 
-def degenerate_meshes(out):
-    """Figs. 11 and 14: holes, T-junctions and skinny triangles give the same fit as the clean mesh."""
+def bundled_human():
+    """tests/data/Male_Casual: its mesh (V, T) and its artist's rig as fit_bones' bone dicts."""
     sys.path.insert(0, str(REPO / "tools"))
     from accuracy_self_cases import artist_bones, hang_floating_bones
 
     V, T = graphcvt.read_mesh(str(REPO / "tests" / "data" / "Male_Casual.obj"))
     bones, _ = artist_bones(REPO / "tests" / "data" / "Male_Casual.json")
     hang_floating_bones(bones)
+    return V, T, bones
+
+
+def degenerate_meshes(out):
+    """Figs. 11 and 14: holes, T-junctions and skinny triangles give the same fit as the clean mesh."""
+    V, T, bones = bundled_human()
     W, U = damaged(V, T, np.random.default_rng(11))
     figure, axes = plt.subplots(1, 2, figsize=(10, 5))
     diagonal = np.linalg.norm(V.max(0) - V.min(0))
@@ -129,12 +152,7 @@ def degenerate_meshes(out):
 
 def sampling_table():
     """Fig. 10's table on the bundled human (tests/data/Male_Casual)."""
-    sys.path.insert(0, str(REPO / "tools"))
-    from accuracy_self_cases import artist_bones, hang_floating_bones
-
-    V, T = graphcvt.read_mesh(str(REPO / "tests" / "data" / "Male_Casual.obj"))
-    bones, _ = artist_bones(REPO / "tests" / "data" / "Male_Casual.json")
-    hang_floating_bones(bones)
+    V, T, bones = bundled_human()
     print("| h | paper: samples | iterations | s | centring: samples | iterations | s |")
     print("|---|---|---|---|---|---|---|")
     for h in (0.03, 0.025, 0.02, 0.015, 0.01):
@@ -144,6 +162,68 @@ def sampling_table():
                       key=lambda r: r["seconds"])
             row += [str(len(fit["samples"])), str(fit["iterations"]), f"{fit['seconds']:.3f}"]
         print("| " + " | ".join(row) + " |")
+
+
+# Fig. 9's starts: (label, scale about the weight-carrying bones' bbox centre, then shift in units of the diagonal D).
+STARTS = (("A: shifted 8% of D along x", 1.0, (0.08, 0.0, 0.0)),
+          ("B: shifted 8% of D along (-1, 0, -1)", 1.0, 0.08 * np.array([-1.0, 0.0, -1.0]) / np.sqrt(2)),
+          ("C: scaled 0.7", 0.7, (0.0, 0.0, 0.0)),
+          ("D: scaled 1.3", 1.3, (0.0, 0.0, 0.0)),
+          ("E: scaled 0.4, lifted 40% of D", 0.4, (0.0, 0.0, 0.4)))
+
+
+def moved_rig(bones, scale, shift):
+    """A copy of the rig, every bone end scaled about the weight-carrying bones' bbox centre, then shifted."""
+    ends = np.array([b[end] for b in bones if b["fit"] for end in ("head", "tail")])
+    centre = (ends.min(0) + ends.max(0)) / 2
+    return [dict(b, **{end: list(centre + scale * (np.asarray(b[end]) - centre) + shift) for end in ("head", "tail")})
+            for b in bones]
+
+
+def head_error(heads, bones, diagonal):
+    """J: the mean distance of the weight-carrying bones' heads ({name: head}) to the rig's, over the diagonal."""
+    return np.mean([np.linalg.norm(np.subtract(heads[b["name"]], b["head"])) for b in bones if b["fit"]]) / diagonal
+
+
+def draw_rig(ax, ends, names, **style):
+    """Front view (x, z) of the named bones, ends = {name: (head, tail)}."""
+    for name in names:
+        head, tail = np.asarray(ends[name][0]), np.asarray(ends[name][1])
+        ax.plot([head[0], tail[0]], [head[2], tail[2]], **style)
+
+
+def initialisation_figure(out):
+    """Fig. 9: the bundled human's rig moved as a whole (STARTS) and fitted back by both models; J in the titles."""
+    V, T, bones = bundled_human()
+    diagonal = np.linalg.norm(V.max(0) - V.min(0))
+    weighted = [b["name"] for b in bones if b["fit"]]
+    models = (("paper", {}), ("centring", {"pose_weight": 1.0}))
+    figure, axes = plt.subplots(len(models), len(STARTS), figsize=(14, 8), sharex=True, sharey=True)
+    print("| start | start J | paper: fitted J | centring: fitted J |")
+    print("|---|---|---|---|")
+    for column, (label, scale, shift) in enumerate(STARTS):
+        start = moved_rig(bones, scale, diagonal * np.asarray(shift))
+        start_error = head_error({b["name"]: b["head"] for b in start}, bones, diagonal)
+        row = [label, f"{100 * start_error:.1f}%"]
+        for ax, (model, options) in zip(axes[:, column], models):
+            fit = graphcvt.fit_bones(V, T, start, model=model, threads=1, **options)
+            error = head_error({name: head for name, (head, _) in fit["bones"].items()}, bones, diagonal)
+            ax.triplot(V[:, 0], V[:, 2], T, color="0.85", lw=0.3)
+            draw_rig(ax, {b["name"]: (b["head"], b["tail"]) for b in start}, weighted, color="tab:blue", lw=0.8)
+            draw_rig(ax, fit["bones"], weighted, color="tab:red", lw=1.5)
+            ax.set_title(f"{model}, {label}\nstart J {100 * start_error:.1f}% -> fitted J {100 * error:.1f}%",
+                         fontsize=9)
+            ax.set_aspect("equal")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            row.append(f"{100 * error:.1f}%")
+        print("| " + " | ".join(row) + " |")
+    for colour, label in (("tab:blue", "start"), ("tab:red", "fitted")):
+        axes[0, 0].plot([], [], color=colour, label=label)
+    axes[0, 0].legend(fontsize=8, loc="lower left")
+    figure.tight_layout()
+    figure.savefig(out / "fig9_initialisation.png", dpi=110)
+    print(f"wrote {out / 'fig9_initialisation.png'}")
 
 
 if __name__ == "__main__":

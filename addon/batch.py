@@ -2,7 +2,7 @@
 """Headless fitting, with the add-on's own pipeline:
 
     blender --background FILE.blend --python batch.py -- --armature NAME [--mesh NAME ...] [--model M] [--gamma G]
-            [--output OUT.blend] [--report REPORT.json]
+            [--segmentation heat|cells] [--output OUT.blend] [--report REPORT.json]
     blender --background FILE.blend --python batch.py -- --all [...]
 
 Without --mesh an armature is fitted to the meshes it already deforms (Armature modifier) or parents; --all does
@@ -49,6 +49,8 @@ def parse_arguments(argv):
                         help="sampling interval as a fraction of the bbox diagonal (default 0.02)")
     parser.add_argument("--bones", choices=("deform", "selected"), default="deform",
                         help="fit every deform bone, or the selected ones as saved in the file")
+    parser.add_argument("--segmentation", choices=("heat", "cells"), default="heat",
+                        help="vertex groups by bone heat over the surface (default), or by the nearest sample")
     parser.add_argument("--group-prefix", default="", help='vertex group name prefix, e.g. "DEF-" for Rigify')
     parser.add_argument("--no-groups", action="store_true", help="do not write vertex groups")
     parser.add_argument("--no-bind", action="store_true", help="add no Armature modifier, set no parent")
@@ -129,8 +131,10 @@ def main(argv):
     pipeline = import_module(".blender.pipeline", package.__name__)
     options_module = import_module(".core.options", package.__name__)
     options = options_module.FitOptions(
-        model=arguments.model.upper(), pose_weight=arguments.pose_weight, gamma=arguments.gamma, keep_shape=arguments.keep_shape, sampling=arguments.sampling,
-        bones=arguments.bones.upper(), write_groups=not arguments.no_groups, group_prefix=arguments.group_prefix, bind=not arguments.no_bind,
+        model=arguments.model.upper(), pose_weight=arguments.pose_weight, gamma=arguments.gamma,
+        keep_shape=arguments.keep_shape, sampling=arguments.sampling, bones=arguments.bones.upper(),
+        write_groups=not arguments.no_groups, segmentation=arguments.segmentation.upper(),
+        group_prefix=arguments.group_prefix, bind=not arguments.no_bind,
         keep_other_groups=not arguments.drop_other_groups)
     context = bpy.context
     source = bpy.data.filepath

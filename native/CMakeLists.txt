@@ -19,6 +19,7 @@ add_library(graphcvt SHARED
   src/centring_fit.cpp
   src/fit.cpp
   src/vertex_labels.cpp
+  src/surface_heat.cpp
   src/skeleton.cpp
   src/fit_bones.cpp
   src/mesh_io.cpp

@@ -8,9 +8,9 @@ the characters of shared/data (issue 5's segmentation figures, docs/accuracy.md)
 Per character: the mesh is built from NAME.obj (vertex order kept, so the artist's weights apply), an armature from
 NAME.json's joints with use_deform only on the bones that carry skin weight, and bone heat is run. S = share of
 vertices whose heaviest bone is the artist's heaviest; bone heat fails on a mesh when it leaves vertices without any
-weight. Ours: graphcvt.segment_labels, the segmentation the fit returns (each vertex to the bone of its nearest
-sample; samples every 0.02 of the diagonal), here for the artist's own joints (each weighted bone a segment of its
-own)."""
+weight. Ours: graphcvt.segment_labels for the artist's own joints (each weighted bone a segment of its own), both the
+segmentation the fit returns (heat: bone heat over the welded surface, surface_heat.h) and the paper's cells (each
+vertex to the bone of its nearest sample; samples every 0.02 of the diagonal)."""
 import argparse
 import json
 import pathlib
@@ -72,13 +72,13 @@ def heaviest_groups(body, names):
     return best
 
 
-def our_bones(graphcvt, V, T, joints, weighted, h):
+def our_bones(graphcvt, V, T, joints, weighted, segmentation, h):
     """Per vertex, the weighted bone graphcvt's segmentation gives it, with the artist's joints as they are."""
     bones = [k for k, (j, w) in enumerate(zip(joints, weighted))
              if w and j["tail"] is not None and np.linalg.norm(np.subtract(j["tail"], j["head"])) > 1e-9]
     X = np.array([end for k in bones for end in (joints[k]["head"], joints[k]["tail"])])
     E = np.arange(2 * len(bones)).reshape(-1, 2)
-    return np.array(bones)[graphcvt.segment_labels(V, T, X, E, h)]
+    return np.array(bones)[graphcvt.segment_labels(V, T, X, E, segmentation=segmentation, h=h)]
 
 
 def main():
@@ -107,22 +107,26 @@ def main():
         bpy.ops.object.parent_set(type='ARMATURE_AUTO')
         heat_seconds = time.monotonic() - start
         heat = heaviest_groups(body, made)
-        ours = our_bones(graphcvt, V, T, joints, weighted, 0.02 * np.linalg.norm(V.max(0) - V.min(0)))
+        h = 0.02 * np.linalg.norm(V.max(0) - V.min(0))
+        ours = our_bones(graphcvt, V, T, joints, weighted, "heat", h)
+        cells = our_bones(graphcvt, V, T, joints, weighted, "cells", h)
         row = {"character": name, "vertices": len(V),
                "heat_unweighted": int((heat < 0).sum()), "heat_failed": bool((heat < 0).any()),
                "heat_S": float(np.mean(heat[scored] == truth[scored])), "heat_seconds": heat_seconds,
-               "ours_S": float(np.mean(ours[scored] == truth[scored]))}
+               "ours_S": float(np.mean(ours[scored] == truth[scored])),
+               "cells_S": float(np.mean(cells[scored] == truth[scored]))}
         rows.append(row)
         print(f"{name[-50:]:50s} heat S {100 * row['heat_S']:5.1f}% unweighted {row['heat_unweighted']:5d}"
-              f"  ours S {100 * row['ours_S']:5.1f}%", flush=True)
+              f"  ours S {100 * row['ours_S']:5.1f}%  cells S {100 * row['cells_S']:5.1f}%", flush=True)
     ok = [r for r in rows if not r["heat_failed"]]
     failed = [r for r in rows if r["heat_failed"]]
     print(f"bone heat succeeds on {len(ok)} of {len(rows)}: heat S {100 * np.mean([r['heat_S'] for r in ok]):.1f}%, "
-          f"ours {100 * np.mean([r['ours_S'] for r in ok]):.1f}%")
+          f"ours {100 * np.mean([r['ours_S'] for r in ok]):.1f}%, cells {100 * np.mean([r['cells_S'] for r in ok]):.1f}%")
     if failed:
         print(f"bone heat leaves vertices unweighted on {len(failed)}: heat S "
               f"{100 * np.mean([r['heat_S'] for r in failed]):.1f}%, ours {100 * np.mean([r['ours_S'] for r in failed]):.1f}%"
-              f" (every vertex assigned), ours below 80% on {sum(r['ours_S'] < 0.8 for r in failed)}")
+              f" (every vertex assigned), ours below 80% on {sum(r['ours_S'] < 0.8 for r in failed)}: "
+              + ", ".join(f"{r['character']} {100 * r['ours_S']:.1f}%" for r in failed if r['ours_S'] < 0.8))
     if arguments.json:
         arguments.json.write_text(json.dumps(rows, indent=2))
 

@@ -41,7 +41,15 @@ def fit_properties():
                     "Fit the selected deform bones; the others follow their nearest fitted parent"))),
         "write_groups": BoolProperty(
             name="Vertex Groups", default=_defaults.write_groups,
-            description="Give each fitted bone a vertex group of the vertices in its cells, weight 1.0"),
+            description="Give each fitted bone a vertex group of the vertices it moves, weight 1.0"),
+        "segmentation": EnumProperty(
+            name="Groups From", default=_defaults.segmentation,
+            items=(("HEAT", "Bone Heat",
+                    "Each vertex to the bone whose heat, diffused over the surface, is largest there (as Automatic "
+                    "Weights, but every vertex gets a bone, on any soup)"),
+                   ("CELLS", "Nearest Sample",
+                    "Each vertex to the bone of its nearest sample: the fit's own Voronoi cells, faster on huge "
+                    "meshes"))),
         "group_prefix": StringProperty(
             name="Group Prefix", default=_defaults.group_prefix,
             description='Put this before each group name, e.g. "DEF-" for a Rigify metarig that will be '
@@ -60,7 +68,7 @@ class CVTFitSettings(bpy.types.PropertyGroup):
     __annotations__ = fit_properties()
 
 
-_GROUP_OPTIONS = {"group_prefix", "keep_other_groups"}  # only mean something when groups are written
+_GROUP_OPTIONS = {"segmentation", "group_prefix", "keep_other_groups"}  # only mean something when groups are written
 _PAPER_OPTIONS = {"gamma", "keep_shape"}  # only mean something for the paper's energy
 _CENTRING_OPTIONS = {"pose_weight"}  # only for the centring fit
 

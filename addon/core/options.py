@@ -18,6 +18,7 @@ class FitOptions:
     sampling: float = 0.02         # sampling interval h as a fraction of the bbox diagonal (paper 4.1)
     bones: str = "DEFORM"          # DEFORM: every deform bone; SELECTED: the selected deform bones
     write_groups: bool = True      # one vertex group per fitted bone, weight 1.0
+    segmentation: str = "HEAT"     # HEAT: bone heat over the surface; CELLS: the bone of the nearest sample
     group_prefix: str = ""         # "DEF-" for a Rigify metarig that will be generated
     bind: bool = True              # Armature modifier + parent
     keep_other_groups: bool = True  # groups whose names are not fitted bones' stay
@@ -33,6 +34,8 @@ class FitOptions:
 
     def engine_arguments(self):
         """Keyword arguments of graphcvt.fit_bones that these options set."""
-        return {"model": self.model.lower(), "pose_weight": float(self.pose_weight), "gamma": float(self.gamma), "keep_rest_shape": bool(self.keep_shape),
+        return {"model": self.model.lower(), "segmentation": self.segmentation.lower(),
+                "pose_weight": float(self.pose_weight), "gamma": float(self.gamma),
+                "keep_rest_shape": bool(self.keep_shape),
                 "h": None, "h_fraction": float(self.sampling),
                 "max_rounds": MAX_ROUNDS, "max_iterations": MAX_ITERATIONS}

@@ -1,6 +1,6 @@
 // graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--gamma G] [--h H]
 // [--h-fraction F] [--method fast|pipeline|reference]
-//              [--threads N] [--max-iterations N] [--no-links]
+//              [--segmentation heat|cells] [--threads N] [--max-iterations N] [--no-links]
 // Fits the skeleton's bones into the mesh and writes the result document (docs/formats.md). Any failure: one line
 // on stderr and a non-zero exit code.
 #include <cmath>
@@ -20,7 +20,8 @@ namespace {
 constexpr const char* usage =
     "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--gamma G] "
     "[--h H] [--h-fraction F]\n"
-    "                    [--method fast|pipeline|reference] [--threads N] [--max-iterations N] [--no-links]\n";
+    "                    [--method fast|pipeline|reference] [--segmentation heat|cells] [--threads N] "
+    "[--max-iterations N] [--no-links]\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -70,6 +71,8 @@ Arguments parse_arguments(int argc, char** argv) {
       args.options.h_fraction = parse_number(flag, value());
     else if (flag == "--method")
       args.options.method = graphcvt::clip_method_from_name(value());
+    else if (flag == "--segmentation")
+      args.options.segmentation = graphcvt::segmentation_from_name(value());
     else if (flag == "--threads")
       args.options.threads = static_cast<int>(parse_number(flag, value()));
     else if (flag == "--max-iterations")

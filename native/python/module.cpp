@@ -21,6 +21,7 @@
 #include "graphcvt/graph.h"
 #include "graphcvt/mesh_io.h"
 #include "graphcvt/sampling.h"
+#include "graphcvt/surface_heat.h"
 #include "graphcvt/vertex_labels.h"
 
 namespace py = pybind11;
@@ -119,9 +120,10 @@ auto run_released(std::optional<py::function> progress, FitOptions& options, Wor
 FitOptions fit_options(const std::string& model, double gamma, bool keep_rest_shape, bool align, bool move_joints,
                        std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
                        const std::string& method, int threads, double shape_weight, double axial_weight,
-                       double pose_weight) {
+                       double pose_weight, const std::string& segmentation) {
   FitOptions options;
   options.model = fit_model_from_name(model);
+  options.segmentation = segmentation_from_name(segmentation);
   options.shape_weight = shape_weight;
   options.axial_weight = axial_weight;
   options.pose_weight = pose_weight;
@@ -203,23 +205,33 @@ PYBIND11_MODULE(graphcvt, m) {
 
   m.def(
       "segment_labels",
-      [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E, double h) {
+      [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E,
+         const std::string& segmentation, std::optional<double> h, double source_weight, int threads) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
-        const Samples samples = sample_graph(joints, segments, h);
-        const Points P = sample_positions(joints, segments, samples);
         validate_soup(vertices, triangles);
+        validate_graph(joints, segments);
         std::vector<int> labels;
-        {
+        if (segmentation_from_name(segmentation) == Segmentation::heat) {
+          HeatOptions options;
+          options.source_weight = source_weight;
+          options.threads = threads;
+          py::gil_scoped_release release;
+          labels = heat_labels(vertices, triangles, joints, segments, options);
+        } else {
+          if (!h || !(std::isfinite(*h) && *h > 0)) throw std::invalid_argument("cells need h finite and positive");
+          const Samples samples = sample_graph(joints, segments, *h);
+          const Points P = sample_positions(joints, segments, samples);
           py::gil_scoped_release release;
           for (int sample : nearest_sample(vertices, P)) labels.push_back(samples.edge[sample]);
         }
         return to_numpy(labels);
       },
-      py::arg("V"), py::arg("T"), py::arg("X"), py::arg("E"), py::arg("h"),
-      "The segmentation fit() returns, for the graph as it is: per vertex, the segment of its nearest sample (samples "
-      "every h, section 4.1).");
+      py::arg("V"), py::arg("T"), py::arg("X"), py::arg("E"), py::arg("segmentation") = "heat",
+      py::arg("h") = py::none(), py::arg("source_weight") = HeatOptions{}.source_weight, py::arg("threads") = 0,
+      "The segmentation fit() returns, for the graph as it is: per vertex, its segment by bone heat over the surface "
+      "('heat'), or the segment of its nearest sample, samples every h in mesh units ('cells', section 4.1).");
 
   m.def(
       "energy",
@@ -297,13 +309,13 @@ PYBIND11_MODULE(graphcvt, m) {
          bool keep_rest_shape, bool align, bool move_joints, std::optional<double> h, double h_fraction,
          std::optional<std::vector<int>> fixed, int max_iterations, int max_rounds, const std::string& method,
          int threads, std::optional<py::function> progress, const std::string& model, double shape_weight,
-         double axial_weight, double pose_weight) {
+         double axial_weight, double pose_weight, const std::string& segmentation) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
         FitOptions options =
             fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
-                        method, threads, shape_weight, axial_weight, pose_weight);
+                        method, threads, shape_weight, axial_weight, pose_weight, segmentation);
         if (fixed) options.fixed_joints = *fixed;
         return run_released(progress, options,
                             [&] { return fit_graph(vertices, triangles, joints, segments, options); });
@@ -314,6 +326,7 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("max_iterations") = 200, py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0,
       py::arg("progress") = py::none(), py::arg("model") = "paper", py::arg("shape_weight") = FitOptions{}.shape_weight,
       py::arg("axial_weight") = FitOptions{}.axial_weight, py::arg("pose_weight") = FitOptions{}.pose_weight,
+      py::arg("segmentation") = "heat",
       "Fits graph (X, E) into the soup (V, T): model 'paper' minimises F (Eq. 6) with L-BFGS, 'centring' centres "
       "the segments keeping the graph's shape; h in mesh units (None: h_fraction of the bbox diagonal); fixed: "
       "joints that stay put; progress(round, iteration, F) -> bool.");
@@ -323,13 +336,14 @@ PYBIND11_MODULE(graphcvt, m) {
       [](const DoubleArray& V, const IndexArray& T, const py::list& bone_list, double gamma, bool keep_rest_shape,
          bool align, bool move_joints, std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
          const std::string& method, int threads, bool link_unconnected, std::optional<py::function> progress,
-         const std::string& model, double shape_weight, double axial_weight, double pose_weight) {
+         const std::string& model, double shape_weight, double axial_weight, double pose_weight,
+         const std::string& segmentation) {
         const Points vertices = to_points(V, "V");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const std::vector<Bone> bones = to_bones(bone_list);
         FitOptions options =
             fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
-                        method, threads, shape_weight, axial_weight, pose_weight);
+                        method, threads, shape_weight, axial_weight, pose_weight, segmentation);
         SkeletonOptions skeleton_options;
         skeleton_options.link_unconnected = link_unconnected;
         const BoneFitResult result = run_released(
@@ -365,7 +379,7 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("max_iterations") = 200, py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0,
       py::arg("link_unconnected") = true, py::arg("progress") = py::none(), py::arg("model") = "paper",
       py::arg("shape_weight") = FitOptions{}.shape_weight, py::arg("axial_weight") = FitOptions{}.axial_weight,
-      py::arg("pose_weight") = FitOptions{}.pose_weight,
+      py::arg("pose_weight") = FitOptions{}.pose_weight, py::arg("segmentation") = "heat",
       "Fits an armature given as a list of dicts {name, parent, head, tail, connected, deform, fit}: returns "
       "dict(bones={name: (head, tail)}, bone_names, vertex_labels (index into bone_names), iterations, energy, ...).");
 }

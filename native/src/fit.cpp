@@ -13,6 +13,7 @@
 #include "graphcvt/graph.h"
 #include "graphcvt/joint_parametrisation.h"
 #include "graphcvt/observed_line_search.h"
+#include "graphcvt/surface_heat.h"
 #include "graphcvt/vertex_labels.h"
 
 namespace graphcvt {
@@ -180,6 +181,12 @@ FitModel fit_model_from_name(const std::string& name) {
   throw std::invalid_argument("unknown fit model '" + name + "' (expected paper or centring)");
 }
 
+Segmentation segmentation_from_name(const std::string& name) {
+  if (name == "heat") return Segmentation::heat;
+  if (name == "cells") return Segmentation::cells;
+  throw std::invalid_argument("unknown segmentation '" + name + "' (expected heat or cells)");
+}
+
 FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const Segments& E,
                     const FitOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -247,7 +254,13 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     result.energy_history.push_back(units.energy_to_caller(final_energy.value));
     result.gradient_norm_history.push_back(units.gradient_to_caller(final_energy.gradient.norm()));
   }
-  for (int sample : nearest_sample(units.apply(V), P)) result.vertex_labels.push_back(samples.edge[sample]);
+  if (options.segmentation == Segmentation::heat) {
+    HeatOptions heat;
+    heat.threads = options.threads;
+    result.vertex_labels = heat_labels(V, T, result.joints, E, heat);
+  } else {
+    for (int sample : nearest_sample(units.apply(V), P)) result.vertex_labels.push_back(samples.edge[sample]);
+  }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -4,9 +4,11 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <random>
 
 #include "graphcvt/mesh_io.h"
@@ -35,6 +37,38 @@ Mesh box(const Vec3& lo, const Vec3& hi) {
   for (const auto& q : quads) {
     t.emplace_back(q[0], q[1], q[2]);
     t.emplace_back(q[0], q[2], q[3]);
+  }
+  return from_lists(v, t);
+}
+
+Mesh tessellated_box(const Vec3& lo, const Vec3& hi, int n) {
+  std::map<std::array<int, 3>, int> index;  // grid point (i, j, k) on the surface -> vertex
+  std::vector<Vec3> v;
+  const auto vertex = [&](std::array<int, 3> g) {
+    const auto [it, added] = index.emplace(g, static_cast<int>(v.size()));
+    if (added) v.push_back(lo + (hi - lo).cwiseProduct(Vec3(g[0], g[1], g[2]) / n));
+    return it->second;
+  };
+  std::vector<Eigen::Vector3i> t;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, w = (axis + 2) % 3;  // e_u x e_w = e_axis
+    for (int side : {0, n}) {
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          std::array<int, 4> q;
+          for (int c = 0; c < 4; ++c) {
+            std::array<int, 3> g;
+            g[axis] = side;
+            g[u] = i + (c == 1 || c == 2);
+            g[w] = j + (c >= 2);
+            q[c] = vertex(g);
+          }
+          if (side == 0) std::swap(q[1], q[3]);  // the face at lo looks along -e_axis
+          t.emplace_back(q[0], q[1], q[2]);
+          t.emplace_back(q[0], q[2], q[3]);
+        }
+      }
+    }
   }
   return from_lists(v, t);
 }

@@ -23,6 +23,10 @@ Mesh extruded_star_polygon(const std::vector<Eigen::Vector2d>& polygon, const Ei
 // L-shaped prism: [0,2]x[0,1] ∪ [0,1]x[0,2] in xy, z in [0,1]; volume 3.
 Mesh l_solid();
 
+// The box [lo, hi] with each face an n by n grid of quads (split in two), vertices shared: a closed surface fine
+// enough for diffusion over it.
+Mesh tessellated_box(const Vec3& lo, const Vec3& hi, int n);
+
 // Three arms at 120 degrees from the origin in the xy plane, each `length` long and `width` wide, z in [0, width].
 Mesh y_solid(double length, double width);
 

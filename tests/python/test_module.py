@@ -1,4 +1,6 @@
 """The Python module against known answers: volumes, finite differences, fits, callbacks."""
+import json
+
 import numpy as np
 import pytest
 
@@ -150,7 +152,31 @@ def test_segment_labels_give_each_vertex_its_nearest_samples_segment():
     V, T = np.vstack([V1, V2]), np.vstack([T1, T2 + len(V1)])
     X = np.array([[0.5, 0.2, 0.5], [0.5, 1.8, 0.5], [3.5, 0.2, 0.5], [3.5, 1.8, 0.5]])
     E = np.array([[0, 1], [2, 3]])
-    labels = graphcvt.segment_labels(V, T, X, E, 0.1)
-    assert labels.tolist() == [0] * len(V1) + [1] * len(V2)
-    with pytest.raises(ValueError, match="out of range"):
-        graphcvt.segment_labels(V, T + 100, X, E, 0.1)
+    for segmentation in ("cells", "heat"):
+        labels = graphcvt.segment_labels(V, T, X, E, segmentation=segmentation, h=0.1)
+        assert labels.tolist() == [0] * len(V1) + [1] * len(V2)
+        with pytest.raises(ValueError, match="out of range"):
+            graphcvt.segment_labels(V, T + 100, X, E, segmentation=segmentation, h=0.1)
+    with pytest.raises(ValueError, match="unknown segmentation"):
+        graphcvt.segment_labels(V, T, X, E, segmentation="voronoi")
+    with pytest.raises(ValueError, match="h finite and positive"):
+        graphcvt.segment_labels(V, T, X, E, segmentation="cells")
+
+
+def test_heat_segmentation_follows_the_artists_weights_on_the_bundled_human(character):
+    """With the artist's own joints, the share of vertices whose segment is the artist's heaviest bone (S of
+    docs/accuracy.md): heat measures 93.2% here (Blender's bone heat 93.3%), the nearest sample's cells 83.7%."""
+    mesh, rig = character
+    V, T = graphcvt.read_mesh(str(mesh))
+    document = json.loads(rig.read_text())
+    joints = document["joints"]
+    weights = document["skin"]["weights"]
+    carried = sorted({j for vertex in weights for j, w in vertex if w > 0})
+    X = np.array([end for j in carried for end in (joints[j]["head"], joints[j]["tail"])])
+    E = np.arange(2 * len(carried)).reshape(-1, 2)
+    heaviest = np.array([max(vertex, key=lambda jw: jw[1])[0] for vertex in weights])
+    share = {segmentation: np.mean(np.array(carried)[graphcvt.segment_labels(
+        V, T, X, E, segmentation=segmentation, h=0.02 * np.linalg.norm(V.max(0) - V.min(0)))] == heaviest)
+        for segmentation in ("heat", "cells")}
+    assert share["heat"] > 0.9
+    assert share["heat"] > share["cells"] + 0.04

@@ -20,6 +20,13 @@ enum class FitModel { paper, centring };
 // @throws std::invalid_argument for an unknown name
 FitModel fit_model_from_name(const std::string& name);
 
+// How FitResult::vertex_labels are made. heat: bone heat over the surface (surface_heat.h), the default; cells: each
+// vertex to the segment of its nearest sample, the paper's Voronoi cells (vertex_labels.h).
+enum class Segmentation { heat, cells };
+
+// @throws std::invalid_argument for an unknown name
+Segmentation segmentation_from_name(const std::string& name);
+
 struct FitOptions {
   FitModel model = FitModel::paper;
   double gamma = 0.02;                // regularisation weight (Eq. 6), 3D default of the paper
@@ -45,6 +52,7 @@ struct FitOptions {
   double move_tolerance = 1e-3;       // centring: stop when no joint moves farther (normalised units)
   int local_iterations = 30;          // centring: rotation/scale and joint updates per evaluation of the cells
   ClipMethod method = ClipMethod::fast;
+  Segmentation segmentation = Segmentation::heat;
   int threads = 0;  // 0 = all cores
   // Called after each L-BFGS iteration with (round, iteration, F in caller units); returning false cancels.
   std::function<bool(int, int, double)> progress;
@@ -57,7 +65,7 @@ struct FitResult {
   std::vector<double> sample_lambda;
   std::vector<double> sample_mass;  // m_k of each sample's clipped cell
   Points sample_centroid;           // c_k
-  std::vector<int> vertex_labels;   // segment of the nearest sample, per mesh vertex
+  std::vector<int> vertex_labels;   // segment of each mesh vertex (FitOptions::segmentation)
   int iterations = 0;               // L-BFGS iterations over all rounds (centring: fixed-point iterations)
   int evaluations = 0;              // F + grad F evaluations
   int rounds = 0;

@@ -1,0 +1,27 @@
+// Segmentation by heat diffusion over the surface: the bone-heat weights of Baran and Popovic, "Automatic rigging
+// and animation of 3D characters" (SIGGRAPH 2007, section 4), which Blender's Automatic Weights computes, made to
+// hold on the soups real characters are (docs/math.md, "Heat segmentation").
+#pragma once
+
+#include <vector>
+
+#include "graphcvt/types.h"
+
+namespace graphcvt {
+
+struct HeatOptions {
+  // kappa of H_i = kappa n_i / d_i^2 (docs/math.md), the pull of a vertex's nearest segments against diffusion.
+  double source_weight = 4;
+  int threads = 0;  // 0 = all cores
+};
+
+// Per vertex of V, the segment of E whose heat weight w_e is largest there, where for every segment e
+// (-Delta + H) w_e = H p_e on the surface (Delta the cotangent Laplacian, H_i = kappa n_i / d_i^2 from the distance
+// d_i to the nearest segments that vertex i sees, p_e,i = 1/n_i where e is one of them). Vertices at the same
+// position are one vertex. A piece of the soup that sees no segment from any vertex takes its nearest segments
+// unseen, so every vertex is labelled. Vertices that no triangle uses go to their nearest segment.
+// @throws std::invalid_argument for a bad soup or graph, naming the problem
+std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& X, const Segments& E,
+                             const HeatOptions& options = {});
+
+}  // namespace graphcvt

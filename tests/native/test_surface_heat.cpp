@@ -1,0 +1,99 @@
+// Segmentation by heat diffusion over the surface (surface_heat.h).
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "graphcvt/domain.h"
+#include "graphcvt/surface_heat.h"
+#include "graphcvt/vertex_labels.h"
+#include "test_meshes.h"
+
+namespace graphcvt::testing {
+namespace {
+
+// A 4 x 1 x 1 bar along x with a two-segment chain on its axis, joined at x = 2.
+struct Bar {
+  Mesh mesh = tessellated_box(Vec3(0, 0, 0), Vec3(4, 1, 1), 7);  // no grid point at x = 2, where the two tie
+  Points X = (Points(3, 3) << 0.5, 0.5, 0.5, 2, 0.5, 0.5, 3.5, 0.5, 0.5).finished();
+  Segments E = chain(3);
+};
+
+TEST(surface_heat, splits_a_bar_at_the_joint_of_its_two_segments) {
+  const Bar bar;
+  ASSERT_NEAR(signed_volume(bar.mesh.V, bar.mesh.T), 4.0, 1e-12);
+  const std::vector<int> labels = heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E);
+  ASSERT_EQ(labels.size(), static_cast<std::size_t>(bar.mesh.V.rows()));
+  for (Eigen::Index i = 0; i < bar.mesh.V.rows(); ++i) {
+    const double x = bar.mesh.V(i, 0);
+    if (x < 1.9) EXPECT_EQ(labels[i], 0) << "x = " << x;
+    if (x > 2.1) EXPECT_EQ(labels[i], 1) << "x = " << x;
+  }
+}
+
+TEST(surface_heat, a_soup_of_loose_triangles_and_an_inward_soup_label_as_the_mesh_does) {
+  const Bar bar;
+  const std::vector<int> labels = heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E);
+  const Mesh loose = unshared(bar.mesh);
+  const std::vector<int> loose_labels = heat_labels(loose.V, loose.T, bar.X, bar.E);
+  for (Eigen::Index t = 0; t < bar.mesh.T.rows(); ++t)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(loose_labels[loose.T(t, c)], labels[bar.mesh.T(t, c)]);
+  const Mesh turned = inward(bar.mesh);
+  EXPECT_EQ(heat_labels(turned.V, turned.T, bar.X, bar.E), labels);
+}
+
+TEST(surface_heat, a_vertex_goes_to_the_segment_it_faces_not_to_a_nearer_one_across_a_gap) {
+  // Two parallel bars 0.2 apart, each with a segment along it; the second bar's segment runs 0.1 inside its face
+  // towards the gap, so the first bar's facing side is nearer to it (0.3) than to its own axis (0.5).
+  const Mesh first = tessellated_box(Vec3(0, 0, 0), Vec3(4, 1, 1), 8);
+  const Mesh second = tessellated_box(Vec3(0, 1.2, 0), Vec3(4, 2.2, 1), 8);
+  const Mesh both = merged(first, second);
+  Points X(4, 3);
+  X << 0.5, 0.5, 0.5, 3.5, 0.5, 0.5, 0.5, 1.3, 0.5, 3.5, 1.3, 0.5;
+  Segments E(2, 2);
+  E << 0, 1, 2, 3;
+  const std::vector<int> labels = heat_labels(both.V, both.T, X, E);
+  const std::vector<int> nearest = nearest_sample(both.V, X);  // the joints: nearest by distance alone
+  int nearer_to_the_other = 0;
+  for (Eigen::Index i = 0; i < both.V.rows(); ++i) {
+    const int bar = i < first.V.rows() ? 0 : 1;
+    EXPECT_EQ(labels[i], bar) << "vertex " << i;
+    if (bar == 0 && nearest[i] >= 2) ++nearer_to_the_other;
+  }
+  EXPECT_GT(nearer_to_the_other, 0);  // the case is the one it means to be
+}
+
+TEST(surface_heat, a_piece_that_sees_no_segment_takes_its_nearest_unseen) {
+  // A loose box beside the bar's far end: every path from it to the bar's axis enters the bar, so no vertex of it
+  // sees a segment; it goes whole to the nearer one, and the bar keeps its split.
+  const Bar bar;
+  const Mesh loose = tessellated_box(Vec3(4.5, 0, 0), Vec3(5, 1, 1), 2);
+  const Mesh both = merged(bar.mesh, loose);
+  const std::vector<int> labels = heat_labels(both.V, both.T, bar.X, bar.E);
+  for (Eigen::Index i = bar.mesh.V.rows(); i < both.V.rows(); ++i) EXPECT_EQ(labels[i], 1);
+  EXPECT_EQ(std::vector<int>(labels.begin(), labels.begin() + bar.mesh.V.rows()),
+            heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E));
+}
+
+TEST(surface_heat, a_vertex_of_no_triangle_goes_to_its_nearest_segment) {
+  Bar bar;
+  bar.mesh.V.conservativeResize(bar.mesh.V.rows() + 1, 3);
+  bar.mesh.V.row(bar.mesh.V.rows() - 1) << 3.9, 5, 0.5;
+  EXPECT_EQ(heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E).back(), 1);
+}
+
+TEST(surface_heat, bad_input_is_refused_with_a_reason) {
+  const Bar bar;
+  EXPECT_THROW(heat_labels(bar.mesh.V, bar.mesh.T, bar.X, Segments(0, 2)), std::invalid_argument);
+  Triangles T = bar.mesh.T;
+  T(0, 0) = -1;
+  EXPECT_THROW(heat_labels(bar.mesh.V, T, bar.X, bar.E), std::invalid_argument);
+  Points X = bar.X;
+  X(1, 1) = std::nan("");
+  EXPECT_THROW(heat_labels(bar.mesh.V, bar.mesh.T, X, bar.E), std::invalid_argument);
+  HeatOptions options;
+  options.source_weight = 0;
+  EXPECT_THROW(heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E, options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace graphcvt::testing

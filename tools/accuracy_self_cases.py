@@ -3,10 +3,11 @@
 every bone end moved by 2% of the bbox diagonal D (seeded by the character's name), fitted back. Cross (--cross):
 the rig of the next character (in name order) that shares the skeleton, mapped by the per-axis affine map between
 the two meshes' bounding boxes. J = mean distance of the weight-carrying bones' heads to the artist's, in % of D,
-before and after; J5 = share of them within 5% of D; S = share of vertices whose bone is the artist's heaviest.
+before and after; J5 = share of them within 5% of D; S = share of vertices whose bone is the artist's heaviest, for
+the fitted skeleton, the starting one and the artist's own (the segmentation as the fit returns it, unmoved).
 
     /usr/bin/python3 tools/accuracy_self_cases.py [--cross] [--model paper|centring] [--pose-weight W]
-                                                  [--gamma G] [--keep-shape] [--data DIR] [NAME ...]
+                                                  [--align] [--gamma G] [--keep-shape] [--data DIR] [NAME ...]
 
 Bones whose skin weights sum to zero are not fitted (they follow their fitted ancestor); a fitted bone with no
 fitted ancestor is hung from the nearest end of an already placed fitted bone. Needs build/python."""
@@ -89,6 +90,18 @@ def heaviest_bone(path):
     return [names[max(w, key=lambda jw: jw[1])[0]] if w else None for w in d["skin"]["weights"]]
 
 
+def segmentation_share(V, T, bones, artist):
+    """S of the segmentation fit_bones returns for these bones where they are (no joint moves)."""
+    r = graphcvt.fit_bones(V, T, bones, model="paper", move_joints=False, threads=1)
+    return vertex_share(r, artist)
+
+
+def vertex_share(result, artist):
+    """Share of the vertices with an artist's weight whose bone in `result` is the artist's heaviest."""
+    labels = [result["bone_names"][k] for k in result["vertex_labels"]]
+    return np.mean([ours == theirs for ours, theirs in zip(labels, artist) if theirs is not None])
+
+
 def cases(args, names):
     """(target, starting bones) per case: self cases, or cross cases from the next character sharing the skeleton."""
     if not args.cross:
@@ -124,12 +137,14 @@ def main():
     parser.add_argument("--shape-weight", type=float, default=30.0)
     parser.add_argument("--axial-weight", type=float, default=0.2)
     parser.add_argument("--pose-weight", type=float, default=1.0)
+    parser.add_argument("--align", action="store_true", help="move the rig as a whole first (FitOptions::align)")
     parser.add_argument("--max-iterations", type=int, default=200)
     parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
     parser.add_argument("names", nargs="*")
     args = parser.parse_args()
     names = args.names or sorted(p.stem for p in args.data.glob("*.obj"))
     starts, ends, within, shares, failures = [], [], [], [], 0
+    start_shares, artist_shares = [], []
     for name, source, start in cases(args, names):
         V, T = graphcvt.read_mesh(str(args.data / f"{name}.obj"))
         truth, weighted = artist_bones(args.data / f"{name}.json")
@@ -143,26 +158,33 @@ def main():
         try:
             r = graphcvt.fit_bones(V, T, start, gamma=args.gamma, keep_rest_shape=args.keep_shape, threads=1,
                                    model=args.model, shape_weight=args.shape_weight, axial_weight=args.axial_weight,
-                                   pose_weight=args.pose_weight, max_iterations=args.max_iterations)
+                                   pose_weight=args.pose_weight, max_iterations=args.max_iterations,
+                                   align=args.align)
         except (ValueError, RuntimeError) as error:
             failures += 1
             print(f"{name[-60:]:60s} failed: {error}", flush=True)
             continue
         after = distances({n: head for n, (head, tail) in r["bones"].items()})
-        labels = [r["bone_names"][k] for k in r["vertex_labels"]]
         artist = heaviest_bone(args.data / f"{name}.json")
-        share = np.mean([ours == theirs for ours, theirs in zip(labels, artist) if theirs is not None])
+        share = vertex_share(r, artist)
+        start_shares.append(segmentation_share(V, T, start, artist))
+        own = [dict(b) for b in truth]
+        hang_floating_bones(own)
+        artist_shares.append(segmentation_share(V, T, own, artist))
         starts.append(before.mean())
         ends.append(after.mean())
         within.append(np.mean(after <= 0.05))
         shares.append(share)
         print(f"{name[-60:]:60s} {100 * before.mean():6.2f} -> {100 * after.mean():6.2f}  {r['seconds']:.1f}s"
-              f"  J5 {100 * within[-1]:5.1f}%  S {100 * share:5.1f}%" + (f"  from {source}" if source != name else ""),
+              f"  J5 {100 * within[-1]:5.1f}%  S {100 * share:5.1f}% (start {100 * start_shares[-1]:5.1f}%, artist's"
+              f" {100 * artist_shares[-1]:5.1f}%)" + (f"  from {source}" if source != name else ""),
               flush=True)
     better = sum(e < s for s, e in zip(starts, ends))
     print(f"closer than the start: {better} of {len(ends)}; mean J {100 * np.mean(starts):.2f}% -> "
           f"{100 * np.mean(ends):.2f}%, median end {100 * np.median(ends):.2f}%; mean J5 {100 * np.mean(within):.1f}%, "
-          f"mean S {100 * np.mean(shares):.1f}%; failures {failures}")
+          f"mean S {100 * np.mean(shares):.1f}% (start {100 * np.mean(start_shares):.1f}%, artist's skeleton "
+          f"{100 * np.mean(artist_shares):.1f}%; more than 5 points below the artist's on "
+          f"{sum(s < a - 0.05 for s, a in zip(shares, artist_shares))}); failures {failures}")
     far = [(s, e) for s, e in zip(starts, ends) if s >= 0.03]
     if far:
         print(f"starting at 3% or more: {len(far)} cases, mean J {100 * np.mean([s for s, _ in far]):.2f}% -> "

@@ -193,20 +193,21 @@ def draw_rig(ax, ends, names, **style):
 
 
 def initialisation_figure(out):
-    """Fig. 9: the bundled human's rig moved as a whole (STARTS) and fitted back by both models; J in the titles."""
+    """Fig. 9: the bundled human's rig moved as a whole (STARTS) and fitted back by both models, the centring fit also
+    with align (the rig first moved as a whole by its cells); J in the titles."""
     V, T, bones = bundled_human()
     diagonal = np.linalg.norm(V.max(0) - V.min(0))
     weighted = [b["name"] for b in bones if b["fit"]]
-    models = (("paper", {}), ("centring", {"pose_weight": 1.0}))
-    figure, axes = plt.subplots(len(models), len(STARTS), figsize=(14, 8), sharex=True, sharey=True)
-    print("| start | start J | paper: fitted J | centring: fitted J |")
-    print("|---|---|---|---|")
+    models = (("paper", {}), ("centring", {"pose_weight": 1.0}), ("centring, align", {"pose_weight": 1.0, "align": True}))
+    figure, axes = plt.subplots(len(models), len(STARTS), figsize=(14, 12), sharex=True, sharey=True)
+    print("| start | start J | paper: fitted J | centring: fitted J | centring, align: fitted J |")
+    print("|---|---|---|---|---|")
     for column, (label, scale, shift) in enumerate(STARTS):
         start = moved_rig(bones, scale, diagonal * np.asarray(shift))
         start_error = head_error({b["name"]: b["head"] for b in start}, bones, diagonal)
         row = [label, f"{100 * start_error:.1f}%"]
         for ax, (model, options) in zip(axes[:, column], models):
-            fit = graphcvt.fit_bones(V, T, start, model=model, threads=1, **options)
+            fit = graphcvt.fit_bones(V, T, start, model=model.split(",")[0], threads=1, **options)
             error = head_error({name: head for name, (head, _) in fit["bones"].items()}, bones, diagonal)
             ax.triplot(V[:, 0], V[:, 2], T, color="0.85", lw=0.3)
             draw_rig(ax, {b["name"]: (b["head"], b["tail"]) for b in start}, weighted, color="tab:blue", lw=0.8)

@@ -23,6 +23,10 @@ def fit_properties():
             name="Keep Pose", default=_defaults.pose_weight, min=0.0, soft_max=10.0, step=10, precision=2,
             description="How firmly the armature keeps its pose as a whole: 0 lets its limbs turn to meet the mesh "
                         "(a template such as a metarig); 1 for a rig that already stands as the character does"),
+        "align": BoolProperty(
+            name="Align First", default=_defaults.align,
+            description="First move the armature as a whole (one scale and a translation, or axis scales for CVT "
+                        "Energy) to fit the meshes: for an armature that starts far off or at the wrong size"),
         "gamma": FloatProperty(
             name="Gamma", default=_defaults.gamma, min=0.0, soft_max=0.2, step=0.1, precision=3,
             description="Weight of the regularisation that keeps each joint near the mean of its neighbours"),

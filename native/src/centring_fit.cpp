@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -114,6 +115,85 @@ void move_joints_inside(const Domain& domain, const Segments& E, const Samples& 
   }
 }
 
+// What sample k asks of its bone (centring_fit.h): P_k, the weight and the centroid c_k; weight 0 for a sample
+// whose cell misses the mesh, which pulls nowhere.
+struct SamplePull {
+  Eigen::Matrix3d projection;
+  double weight = 0;
+  Vec3 centroid;
+};
+
+SamplePull sample_pull(const Domain& domain, const Points& X, const Segments& E, const Samples& samples,
+                       const std::vector<std::vector<int>>& neighbours, const Points& P, const CellMoments& cell,
+                       std::size_t k, const FitOptions& options) {
+  SamplePull pull;
+  if (!(cell.mass > 0)) return pull;
+  const int i = E(samples.edge[k], 0), j = E(samples.edge[k], 1);
+  const double lambda = samples.lambda[k];
+  const Vec3 u = (X.row(j) - X.row(i)).normalized();
+  const bool terminal = (lambda == 1.0 && neighbours[i].size() == 1) || (lambda == 0.0 && neighbours[j].size() == 1);
+  // A sample outside the mesh is drawn all the way to its centroid, which is inside: bones end in the body.
+  const bool outside = domain.tree && domain.tree->winding_number(domain.corners, P.row(k).transpose()) == 0;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  pull.projection = terminal || outside ? I : Eigen::Matrix3d(I - (1 - options.axial_weight) * u * u.transpose());
+  // Every sample with a cell counts the same (each stands for h of bone), so that thin limbs have as much say per
+  // length as the bulk of the body.
+  pull.weight = (outside ? options.outside_weight : 1.0) / static_cast<double>(samples.size());
+  pull.centroid = cell.centroid_or(P.row(k).transpose());
+  return pull;
+}
+
+// The graph moved as a whole, before the fixed point: x_i = o + s (x0_i - o) + t, one scale s and a translation t
+// about the start's centroid o, chosen by the same centring with the cells re-clipped at each step (the paper's
+// initialisation by bounding boxes, section 5, done by the cells themselves): a 4 by 4 least-squares problem per
+// step, with the damping and the trust region of the fixed point. s stays within [1/4, 4]. (Per-axis scales were
+// tried and fitted the self cases worse: docs/accuracy.md.)
+// @returns the moved joints, or an empty matrix if `observe` cancelled
+Points aligned_as_a_whole(const Domain& domain, const Points& start, const Segments& E, const Samples& samples,
+                          double h, const FitOptions& options, const std::vector<std::vector<int>>& neighbours,
+                          const std::function<bool(int, int, double, double)>& observe, int& iteration,
+                          FitResult& result) {
+  const Vec3 o = start.colwise().mean().transpose();
+  const Points Y = start.rowwise() - o.transpose();
+  const Points Y_samples = sample_positions(Y, E, samples);
+  using Parameters = Eigen::Vector4d;  // s, t
+  Parameters theta(1, 0, 0, 0);
+  const auto place = [&](const Parameters& q) { return Points((q[0] * Y).rowwise() + (o + q.tail<3>()).transpose()); };
+  Points X = start;
+  for (int step = 1; step <= options.max_iterations; ++step) {
+    ++iteration;
+    const Points P = sample_positions(X, E, samples);
+    const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);
+    ++result.evaluations;
+    Eigen::Matrix4d M = options.damping * Eigen::Matrix4d::Identity();
+    Parameters b = options.damping * theta;
+    double value = 0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const SamplePull pull = sample_pull(domain, X, E, samples, neighbours, P, cells[k], k, options);
+      if (pull.weight == 0) continue;
+      Eigen::Matrix<double, 3, 4> J;  // p_k = o + J theta
+      J << Y_samples.row(k).transpose(), Eigen::Matrix3d::Identity();
+      const Eigen::Matrix3d PtP = pull.projection.transpose() * pull.projection;
+      M += pull.weight * J.transpose() * PtP * J;
+      b += pull.weight * J.transpose() * PtP * (pull.centroid - o);
+      value += pull.weight * (pull.projection * (P.row(k).transpose() - pull.centroid)).squaredNorm();
+    }
+    Parameters next = M.ldlt().solve(b);
+    next[0] = std::clamp(next[0], 0.25, 4.0);
+    if (!next.allFinite()) throw std::runtime_error("centring fit: the alignment gave non-finite parameters");
+    double move = largest_move(place(next), X);
+    if (move > h) {
+      next = theta + (h / move) * (next - theta);
+      move = h;
+    }
+    theta = next;
+    X = place(theta);
+    if (!observe(0, iteration, value, move)) return Points();
+    if (move < options.move_tolerance) break;
+  }
+  return X;
+}
+
 }  // namespace
 
 Points centring_fit(const Domain& domain, const Points& start, const Segments& E, double h, const FitOptions& options,
@@ -125,9 +205,19 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
   const double shape_weight = shape_terms > 0 ? options.shape_weight / shape_terms : 0;
   const double pose_weight = options.pose_weight / static_cast<double>(start.rows());
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  Points X = start;
-  std::vector<int> previous_counts;
   int iteration = 0;
+  // With options.align (and no fixed joint) the graph first moves as a whole; where it lands is the rest shape.
+  Points rest = start;
+  if (options.align && std::find(is_fixed.begin(), is_fixed.end(), true) == is_fixed.end()) {
+    samples = sample_graph(start, E, h);
+    rest = aligned_as_a_whole(domain, start, E, samples, h, options, neighbours, observe, iteration, result);
+    if (rest.rows() == 0) {
+      samples = sample_graph(start, E, h);
+      return start;
+    }
+  }
+  Points X = rest;
+  std::vector<int> previous_counts;
   // Rounds as in the paper's section 4.1: the lambdas stay fixed while the fixed point runs, so that the samples
   // move continuously with the joints; then the graph is re-sampled, until the sample counts settle.
   for (int round = 0; round < options.max_rounds; ++round) {
@@ -142,27 +232,16 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
       const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);
       ++result.evaluations;
 
-      // The centring: every sample with a cell counts the same (each stands for h of bone), so that thin limbs have as
-      // much say per length as the bulk of the body.
       NormalEquations system(X, is_fixed);
       double value = 0;
-      const double w = 1.0 / static_cast<double>(samples.size());
       for (std::size_t k = 0; k < samples.size(); ++k) {
-        const CellMoments& cell = cells[k];
-        if (!(cell.mass > 0)) continue;  // a sample whose cell misses the mesh pulls nowhere
+        const SamplePull pull = sample_pull(domain, X, E, samples, neighbours, P, cells[k], k, options);
+        if (pull.weight == 0) continue;
         const int i = E(samples.edge[k], 0), j = E(samples.edge[k], 1);
         const double lambda = samples.lambda[k];
-        const Vec3 u = (X.row(j) - X.row(i)).normalized();
-        const bool terminal =
-            (lambda == 1.0 && neighbours[i].size() == 1) || (lambda == 0.0 && neighbours[j].size() == 1);
-        // A sample outside the mesh is drawn all the way to its centroid, which is inside: bones end in the body.
-        const bool outside = domain.tree && domain.tree->winding_number(domain.corners, P.row(k).transpose()) == 0;
-        const Eigen::Matrix3d projection =
-            terminal || outside ? I : Eigen::Matrix3d(I - (1 - options.axial_weight) * u * u.transpose());
-        const double wk = outside ? options.outside_weight * w : w;
-        const Vec3 c = cell.centroid_or(P.row(k).transpose());
-        system.add_residual({{i, lambda}, {j, 1 - lambda}}, projection.transpose() * projection, c, wk);
-        value += wk * (projection * (P.row(k).transpose() - c)).squaredNorm();
+        system.add_residual({{i, lambda}, {j, 1 - lambda}}, pull.projection.transpose() * pull.projection,
+                            pull.centroid, pull.weight);
+        value += pull.weight * (pull.projection * (P.row(k).transpose() - pull.centroid)).squaredNorm();
       }
       // The priors' matrix parts (their targets follow the joints, below) and the damping.
       for (std::size_t i = 0; i < neighbours.size(); ++i)
@@ -173,26 +252,26 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
         system.add_residual({{static_cast<int>(i), 1.0}}, I, X.row(i).transpose(), options.damping);
       }
       value += options.shape_weight *
-               rigid_shape_energy(X, start, neighbours, best_frame(X, start, neighbours, options.local_scale));
+               rigid_shape_energy(X, rest, neighbours, best_frame(X, rest, neighbours, options.local_scale));
       system.factorise();
 
       // With the cells fixed, alternate the local step (rotations and scale of rigid_shape.h, the similarity of the
       // pose prior) and the linear solve, whose matrix does not depend on them, until the joints settle.
       Points next = X;
       for (int local = 0; local < options.local_iterations; ++local) {
-        const RigidShapeFrame frame = best_frame(next, start, neighbours, options.local_scale);
+        const RigidShapeFrame frame = best_frame(next, rest, neighbours, options.local_scale);
         Eigen::VectorXd targets = system.zero_rhs();
         for (std::size_t i = 0; i < neighbours.size(); ++i)
           for (int j : neighbours[i])
             system.add_target(targets, j, static_cast<int>(i),
-                              frame.scale[i] * frame.rotation[i] * (start.row(j) - start.row(i)).transpose(),
+                              frame.scale[i] * frame.rotation[i] * (rest.row(j) - rest.row(i)).transpose(),
                               shape_weight);
         if (pose_weight > 0) {
-          const Eigen::Matrix4d similarity = Eigen::umeyama(start.transpose(), next.transpose(), true);
+          const Eigen::Matrix4d similarity = Eigen::umeyama(rest.transpose(), next.transpose(), true);
           for (Eigen::Index i = 0; i < X.rows(); ++i)
             system.add_pull(
                 targets, static_cast<int>(i),
-                similarity.topLeftCorner<3, 3>() * start.row(i).transpose() + similarity.topRightCorner<3, 1>(),
+                similarity.topLeftCorner<3, 3>() * rest.row(i).transpose() + similarity.topRightCorner<3, 1>(),
                 pose_weight);
         }
         const Points solved = system.solve(targets);

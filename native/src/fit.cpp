@@ -192,6 +192,9 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const auto start = std::chrono::steady_clock::now();
   validate_graph(X, E);
   check_options(options, X.rows());
+  if (!options.labelling.empty() && options.labelling.size() != static_cast<std::size_t>(E.rows()))
+    throw std::invalid_argument("labelling has " + std::to_string(options.labelling.size()) + " entries for " +
+                                std::to_string(E.rows()) + " segments");
   validate_soup(V, T);
   const auto [lo, hi] = soup_bounding_box(V, T);
   if (!((hi - lo).norm() > 0)) throw std::invalid_argument("mesh encloses no volume: all its vertices coincide");
@@ -257,6 +260,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   if (options.segmentation == Segmentation::heat) {
     HeatOptions heat;
     heat.threads = options.threads;
+    heat.labelling = options.labelling;
     result.vertex_labels = heat_labels(V, T, result.joints, E, heat);
   } else {
     for (int sample : nearest_sample(units.apply(V), P)) result.vertex_labels.push_back(samples.edge[sample]);

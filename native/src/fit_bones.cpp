@@ -7,7 +7,11 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   validate_bones(bones);
   BoneFitResult result;
   result.graph = skeleton_to_graph(bones, skeleton_options);
-  result.fit = fit_graph(V, T, result.graph.joints, result.graph.segments, options);
+  FitOptions fit_options = options;
+  fit_options.labelling.assign(result.graph.segment_is_link.size(), true);
+  for (std::size_t e = 0; e < fit_options.labelling.size(); ++e)
+    fit_options.labelling[e] = !result.graph.segment_is_link[e];
+  result.fit = fit_graph(V, T, result.graph.joints, result.graph.segments, fit_options);
   const Points& joints = result.fit.cancelled ? result.graph.joints : result.fit.joints;
   result.head_tail = graph_to_bones(bones, result.graph, joints);
 

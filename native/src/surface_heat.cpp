@@ -12,6 +12,7 @@
 #include <iterator>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 #include "graphcvt/domain.h"
 #include "graphcvt/graph.h"
@@ -84,24 +85,25 @@ struct NearestSegments {
 // Distance from p to segment e, lengthened where p's normal n turns away from the segment ([BP07] section 4:
 // d / ((cos + 1.001) / 2), cos between n and the direction from the segment to p), so that a vertex goes to a
 // segment it faces; n = 0 for a vertex of no triangle leaves the distance doubled for every segment alike.
-NearestSegments nearest_segments(const Vec3& p, const Vec3& n, const Points& X, const Segments& E) {
+NearestSegments nearest_segments(const Vec3& p, const Vec3& n, const Points& X, const Segments& E,
+                                 const std::vector<int>& labelling) {
   NearestSegments nearest;
-  std::vector<double> distance(E.rows());
-  std::vector<Vec3> closest(E.rows());
-  for (Eigen::Index e = 0; e < E.rows(); ++e) {
-    const Vec3 a = X.row(E(e, 0)), b = X.row(E(e, 1));
+  std::vector<double> distance(labelling.size());
+  std::vector<Vec3> closest(labelling.size());
+  for (std::size_t k = 0; k < labelling.size(); ++k) {
+    const Vec3 a = X.row(E(labelling[k], 0)), b = X.row(E(labelling[k], 1));
     const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-    closest[e] = a + t * (b - a);
-    const Vec3 offset = p - closest[e];
+    closest[k] = a + t * (b - a);
+    const Vec3 offset = p - closest[k];
     const double length = offset.norm();
     const double cosine = length > 0 ? offset.dot(n) / length : 1.0;
-    distance[e] = length / (0.5 * (cosine + 1.001));
+    distance[k] = length / (0.5 * (cosine + 1.001));
   }
   nearest.distance = *std::min_element(distance.begin(), distance.end());
-  for (Eigen::Index e = 0; e < E.rows(); ++e) {
-    if (distance[e] <= nearest.distance * (1 + 1e-4)) {
-      nearest.segments.push_back(static_cast<int>(e));
-      nearest.nearest_points.push_back(closest[e]);
+  for (std::size_t k = 0; k < labelling.size(); ++k) {
+    if (distance[k] <= nearest.distance * (1 + 1e-4)) {
+      nearest.segments.push_back(labelling[k]);
+      nearest.nearest_points.push_back(closest[k]);
     }
   }
   return nearest;
@@ -136,7 +138,13 @@ std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& 
                              const HeatOptions& options) {
   validate_soup(V, T);
   validate_graph(X, E);
-  if (E.rows() == 0) throw std::invalid_argument("no segments to label vertices with");
+  if (!options.labelling.empty() && options.labelling.size() != static_cast<std::size_t>(E.rows()))
+    throw std::invalid_argument("heat labelling mask has " + std::to_string(options.labelling.size()) +
+                                " entries for " + std::to_string(E.rows()) + " segments");
+  std::vector<int> labelling;
+  for (Eigen::Index e = 0; e < E.rows(); ++e)
+    if (options.labelling.empty() || options.labelling[e]) labelling.push_back(static_cast<int>(e));
+  if (labelling.empty()) throw std::invalid_argument("no segments to label vertices with");
   if (!(std::isfinite(options.source_weight) && options.source_weight > 0))
     throw std::invalid_argument("heat source weight must be finite and positive");
   const WeldedSoup soup = weld_positions(V, T);
@@ -174,7 +182,7 @@ std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& 
   std::vector<NearestSegments> sources(n);
   const int thread_count = options.threads > 0 ? options.threads : omp_get_max_threads();
 #pragma omp parallel for num_threads(thread_count) schedule(dynamic, 256)
-  for (int i = 0; i < n; ++i) sources[i] = nearest_segments(P.row(i), normal[i], X, E);
+  for (int i = 0; i < n; ++i) sources[i] = nearest_segments(P.row(i), normal[i], X, E, labelling);
   std::vector<NearestSegments> seen = sources;
 #pragma omp parallel for num_threads(thread_count) schedule(dynamic, 64)
   for (int i = 0; i < n; ++i) {
@@ -232,7 +240,8 @@ std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& 
     std::vector<double> my_best(n, -1.0);
     std::vector<int> my_label(n, 0);
 #pragma omp for schedule(dynamic, 1)
-    for (int e = 0; e < static_cast<int>(E.rows()); ++e) {
+    for (int k = 0; k < static_cast<int>(labelling.size()); ++k) {
+      const int e = labelling[k];
       Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
       for (int i = 0; i < n; ++i)
         for (int s : seen[i].segments)

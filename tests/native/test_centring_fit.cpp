@@ -144,6 +144,34 @@ TEST(centring_fit, one_and_two_threads_give_the_same_bits) {
   EXPECT_EQ(fit_graph(mesh.V, mesh.T, X, E, one).joints, fit_graph(mesh.V, mesh.T, X, E, two).joints);
 }
 
+// A Y template at 0.4 of the solid's size and beside it. Moved as a whole first (align), it lands centred in the
+// three arms and reaches into their ends (the last sample's cell then balances at the tip); without, the template's
+// scale grows back slowly and the fixed point stops with the tips short of the ends.
+TEST(centring_fit, align_first_brings_a_small_template_beside_the_mesh_to_the_right_size) {
+  const double length = 2, width = 0.4;
+  const Mesh mesh = y_solid(length, width);
+  Points template_y(4, 3);
+  template_y.row(0) << 0, 0, 0.5 * width;
+  for (int arm = 0; arm < 3; ++arm) {
+    const double a = M_PI / 2 + arm * 2 * M_PI / 3;
+    template_y.row(arm + 1) << length * std::cos(a), length * std::sin(a), 0.5 * width;
+  }
+  Segments E(3, 2);
+  E << 0, 1, 0, 2, 0, 3;
+  const Points start = (0.4 * template_y).rowwise() + Eigen::RowVector3d(1.2, -1.0, 0.1);
+  FitOptions options = centring();
+  const FitResult unaligned = fit_graph(mesh.V, mesh.T, start, E, options);
+  options.align = true;
+  const FitResult aligned = fit_graph(mesh.V, mesh.T, start, E, options);
+  EXPECT_LT((aligned.joints.row(0) - template_y.row(0)).norm(), 0.02);
+  for (int arm = 1; arm <= 3; ++arm) {
+    const Vec3 tip = aligned.joints.row(arm) - aligned.joints.row(0), axis = template_y.row(arm) - template_y.row(0);
+    EXPECT_LT(tip.cross(axis.normalized()).norm(), 0.02) << "arm " << arm;  // on the arm's axis
+    EXPECT_GT(tip.norm(), 0.9 * length) << "arm " << arm;
+    EXPECT_GT(tip.norm(), (unaligned.joints.row(arm) - unaligned.joints.row(0)).norm() + 0.1) << "arm " << arm;
+  }
+}
+
 // A graph far outside the mesh is drawn towards it in finite steps, never NaN. (Holes, T-junctions, skinny
 // triangles, duplicated vertices: test_robustness.cpp runs both models.)
 TEST(centring_fit, a_graph_far_outside_is_drawn_towards_the_mesh) {

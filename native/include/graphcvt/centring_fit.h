@@ -21,7 +21,9 @@ namespace graphcvt {
 
 // Runs the fixed point from `start` (normalised units: bbox diagonal 1) in rounds of fixed lambdas (re-sampled
 // between rounds until the sample counts settle, at most options.max_rounds), each until no joint moves more than
-// options.move_tolerance or options.max_iterations is reached; the rest shape is `start`. `observe(round,
+// options.move_tolerance or options.max_iterations is reached; the rest shape is `start`. With options.align (and
+// no fixed joint) the graph first moves as a whole, one scale and a translation fitted by the same centring, and the
+// rest shape is where it lands (iterations of round 0). `observe(round,
 // iteration, C, largest move)` is called after each iteration; returning false cancels (the start is returned).
 // Counts rounds and evaluations and adds warnings to `result`. On a closed soup, a free joint left outside the mesh
 // is then moved just inside, towards the centroid of its nearest sample's cell: bones end in the body.

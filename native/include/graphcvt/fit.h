@@ -13,8 +13,8 @@
 namespace graphcvt {
 
 // paper: L-BFGS on F = G~ + gamma |Omega| R (Eq. 6). centring: bones centred in the mesh's cross-sections with the
-// rig's shape kept up to joint rotations and one scale (centring_fit.h); gamma, keep_rest_shape, align, the
-// rounds and the L-BFGS tolerances do not apply to it.
+// rig's shape kept up to joint rotations and one scale (centring_fit.h); gamma, keep_rest_shape, move_joints and
+// the L-BFGS tolerances do not apply to it.
 enum class FitModel { paper, centring };
 
 // @throws std::invalid_argument for an unknown name
@@ -31,8 +31,9 @@ struct FitOptions {
   FitModel model = FitModel::paper;
   double gamma = 0.02;                // regularisation weight (Eq. 6), 3D default of the paper
   bool keep_rest_shape = false;       // measure R from the starting graph's Laplacian (regularisation.h)
-  bool align = false;                 // first move the graph as a whole: axis scales and translation minimising F
-                                      // (joint_parametrisation.h); ignored when joints are fixed
+  bool align = false;                 // first move the graph as a whole (ignored when joints are fixed). paper:
+                                      // axis scales and translation minimising F (joint_parametrisation.h);
+                                      // centring: one scale and a translation by the same centring (centring_fit.h)
   bool move_joints = true;            // then move the joints one by one (the paper's fit)
   double h = 0;                       // sampling interval in mesh units; <= 0: h_fraction of the bbox diagonal
   double h_fraction = 0.02;           // section 4.1
@@ -53,7 +54,9 @@ struct FitOptions {
   int local_iterations = 30;          // centring: rotation/scale and joint updates per evaluation of the cells
   ClipMethod method = ClipMethod::fast;
   Segmentation segmentation = Segmentation::heat;
-  int threads = 0;  // 0 = all cores
+  std::vector<bool> labelling;  // heat: the segments that may label vertices (empty: all); fit_bones leaves out
+                                // links, whose vertices belong to the bones around them
+  int threads = 0;              // 0 = all cores
   // Called after each L-BFGS iteration with (round, iteration, F in caller units); returning false cancels.
   std::function<bool(int, int, double)> progress;
 };

@@ -12,6 +12,8 @@ namespace graphcvt {
 struct HeatOptions {
   // kappa of H_i = kappa n_i / d_i^2 (docs/math.md), the pull of a vertex's nearest segments against diffusion.
   double source_weight = 4;
+  // Which segments may label vertices (empty: all); the others are not heat sources.
+  std::vector<bool> labelling;
   int threads = 0;  // 0 = all cores
 };
 

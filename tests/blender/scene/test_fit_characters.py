@@ -81,3 +81,21 @@ def test_one_undo_restores_bones_and_groups(displaced):
     armature = bpy.data.objects[names[0]]  # undo reloads the data: references are stale
     meshes = [bpy.data.objects[name] for name in names[1]]
     bs.assert_same_state(bs.scene_state(armature, meshes), before)
+
+
+def test_align_first_brings_back_a_rig_placed_far_off(empty_scene):
+    """The paper's Fig. 9 case E in Blender: the human's rig at 0.4 of its size and lifted by 40% of the diagonal.
+    Without Align First the fit tangles in the chest (docs/accuracy.md); with it, the rig comes back."""
+    armature, meshes = bs.import_fbx(bs.character("Male_Casual"))
+    weighted = bs.weighted_bones(armature, meshes)
+    reference = bs.world_ends(armature, weighted)
+    low, high = bs.bbox(bs.world_vertices(meshes)[0])
+    bs.displace(armature, (low + high) / 2, 0.4, np.linalg.norm(high - low) * np.array([0.0, 0.0, 0.4]))
+    for bone in armature.data.bones:
+        bone.select = bone.name in weighted
+    before = bs.mean_joint_error(bs.world_ends(armature, weighted), reference)
+    bs.select(meshes + [armature], armature)
+    assert bpy.ops.object.cvt_fit_armature(align=True, **REFIT) == {'FINISHED'}
+    after = bs.mean_joint_error(bs.world_ends(armature, weighted), reference)
+    print(f"far-off rig: mean joint error {before:.4f} -> {after:.4f}")
+    assert after < 0.1 * before

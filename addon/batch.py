@@ -2,7 +2,7 @@
 """Headless fitting, with the add-on's own pipeline:
 
     blender --background FILE.blend --python batch.py -- --armature NAME [--mesh NAME ...] [--model M] [--gamma G]
-            [--segmentation heat|cells] [--output OUT.blend] [--report REPORT.json]
+            [--segmentation automatic|heat|cells] [--output OUT.blend] [--report REPORT.json]
     blender --background FILE.blend --python batch.py -- --all [...]
 
 Without --mesh an armature is fitted to the meshes it already deforms (Armature modifier) or parents; --all does
@@ -51,8 +51,9 @@ def parse_arguments(argv):
                         help="sampling interval as a fraction of the bbox diagonal (default 0.02)")
     parser.add_argument("--bones", choices=("deform", "selected"), default="deform",
                         help="fit every deform bone, or the selected ones as saved in the file")
-    parser.add_argument("--segmentation", choices=("heat", "cells"), default="heat",
-                        help="vertex groups by bone heat over the surface (default), or by the nearest sample")
+    parser.add_argument("--segmentation", choices=("automatic", "heat", "cells"), default="automatic",
+                        help="vertex groups by bone heat over the surface (heat), by the nearest sample (cells), or "
+                             "heat up to 150k vertices and cells above (automatic, the default)")
     parser.add_argument("--group-prefix", default="", help='vertex group name prefix, e.g. "DEF-" for Rigify')
     parser.add_argument("--no-groups", action="store_true", help="do not write vertex groups")
     parser.add_argument("--no-bind", action="store_true", help="add no Armature modifier, set no parent")

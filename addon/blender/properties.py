@@ -48,7 +48,10 @@ def fit_properties():
             description="Give each fitted bone a vertex group of the vertices it moves, weight 1.0"),
         "segmentation": EnumProperty(
             name="Groups From", default=_defaults.segmentation,
-            items=(("HEAT", "Bone Heat",
+            items=(("AUTOMATIC", "Automatic",
+                    "Bone Heat up to 150,000 vertices, Nearest Sample above (where bone heat's solver needs "
+                    "gigabytes)"),
+                   ("HEAT", "Bone Heat",
                     "Each vertex to the bone whose heat, diffused over the surface, is largest there (as Automatic "
                     "Weights, but every vertex gets a bone, on any soup)"),
                    ("CELLS", "Nearest Sample",

@@ -19,7 +19,8 @@ class FitOptions:
     sampling: float = 0.02         # sampling interval h as a fraction of the bbox diagonal (paper 4.1)
     bones: str = "DEFORM"          # DEFORM: every deform bone; SELECTED: the selected deform bones
     write_groups: bool = True      # one vertex group per fitted bone, weight 1.0
-    segmentation: str = "HEAT"     # HEAT: bone heat over the surface; CELLS: the bone of the nearest sample
+    segmentation: str = "AUTOMATIC"  # HEAT: bone heat over the surface; CELLS: the bone of the nearest sample;
+                                     # AUTOMATIC: heat up to 150k vertices, CELLS above
     group_prefix: str = ""         # "DEF-" for a Rigify metarig that will be generated
     bind: bool = True              # Armature modifier + parent
     keep_other_groups: bool = True  # groups whose names are not fitted bones' stay

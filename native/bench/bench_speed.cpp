@@ -30,6 +30,8 @@
 #include "graphcvt/energy.h"
 #include "graphcvt/fit.h"
 #include "graphcvt/sampling.h"
+#include "graphcvt/surface_heat.h"
+#include "graphcvt/vertex_labels.h"
 #include "graphcvt/voronoi_neighbours.h"
 
 #ifndef GRAPHCVT_DEFAULT_DATA_DIR
@@ -345,6 +347,20 @@ ordered_json measure_fit(const bench::BenchCase& c, const Options& options) {
   row["centring_rounds"] = centring.rounds;
   row["centring_fit_cancelled"] = centring.cancelled;
   row["centring_fit_peak_mib"] = status_mib("VmHWM");
+  // The segmentation both fits end with, alone, on the centring fit's joints: heat (the default) and the cells.
+  reset_peak_memory();
+  auto timer = Clock::now();
+  HeatOptions heat;
+  heat.threads = 1;
+  for (bool link : c.graph.segment_is_link) heat.labelling.push_back(!link);  // as fit_bones does
+  heat_labels(c.V, c.T, centring.joints, c.graph.segments, heat);
+  row["heat_segmentation_seconds"] = milliseconds_since(timer) / 1000;
+  row["heat_segmentation_peak_mib"] = status_mib("VmHWM");
+  timer = Clock::now();
+  const Samples samples = sample_graph(centring.joints, c.graph.segments,
+                                       0.02 * (c.V.colwise().maxCoeff() - c.V.colwise().minCoeff()).norm());
+  nearest_sample(c.V, sample_positions(centring.joints, c.graph.segments, samples));
+  row["cells_segmentation_seconds"] = milliseconds_since(timer) / 1000;
   return row;
 }
 
@@ -466,10 +482,8 @@ int run_all(const Options& options) {
     std::cerr << name << std::endl;
     ordered_json row = run_in_child(name, "eval", options);
     const ordered_json fit = run_in_child(name, "fit", options);
-    for (const char* key :
-         {"fit_seconds", "fit_wall_seconds", "iterations", "evaluations", "rounds", "fit_samples", "fit_cancelled",
-          "fit_ms_per_evaluation", "fit_rss_before_mib", "fit_peak_is_fit_only", "fit_peak_mib"})
-      row[key] = fit[key];
+    for (const auto& [key, value] : fit.items())  // the fit child's columns: both fits and the segmentations
+      if (!row.contains(key)) row[key] = value;
     print_row(row, options);
     rows.push_back(row);
   }

@@ -1,6 +1,6 @@
 // graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--gamma G] [--h H]
 // [--h-fraction F] [--method fast|pipeline|reference]
-//              [--segmentation heat|cells] [--threads N] [--max-iterations N] [--no-links]
+//              [--segmentation automatic|heat|cells] [--threads N] [--max-iterations N] [--no-links]
 // Fits the skeleton's bones into the mesh and writes the result document (docs/formats.md). Any failure: one line
 // on stderr and a non-zero exit code.
 #include <cmath>
@@ -20,7 +20,7 @@ namespace {
 constexpr const char* usage =
     "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--gamma G] "
     "[--h H] [--h-fraction F]\n"
-    "                    [--method fast|pipeline|reference] [--segmentation heat|cells] [--threads N] "
+    "                    [--method fast|pipeline|reference] [--segmentation automatic|heat|cells] [--threads N] "
     "[--max-iterations N] [--no-links]\n";
 
 struct UsageError : std::runtime_error {

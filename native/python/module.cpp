@@ -326,7 +326,7 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("max_iterations") = 200, py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0,
       py::arg("progress") = py::none(), py::arg("model") = "paper", py::arg("shape_weight") = FitOptions{}.shape_weight,
       py::arg("axial_weight") = FitOptions{}.axial_weight, py::arg("pose_weight") = FitOptions{}.pose_weight,
-      py::arg("segmentation") = "heat",
+      py::arg("segmentation") = "automatic",
       "Fits graph (X, E) into the soup (V, T): model 'paper' minimises F (Eq. 6) with L-BFGS, 'centring' centres "
       "the segments keeping the graph's shape; h in mesh units (None: h_fraction of the bbox diagonal); fixed: "
       "joints that stay put; progress(round, iteration, F) -> bool.");
@@ -379,7 +379,7 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("max_iterations") = 200, py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0,
       py::arg("link_unconnected") = true, py::arg("progress") = py::none(), py::arg("model") = "paper",
       py::arg("shape_weight") = FitOptions{}.shape_weight, py::arg("axial_weight") = FitOptions{}.axial_weight,
-      py::arg("pose_weight") = FitOptions{}.pose_weight, py::arg("segmentation") = "heat",
+      py::arg("pose_weight") = FitOptions{}.pose_weight, py::arg("segmentation") = "automatic",
       "Fits an armature given as a list of dicts {name, parent, head, tail, connected, deform, fit}: returns "
       "dict(bones={name: (head, tail)}, bone_names, vertex_labels (index into bone_names), iterations, energy, ...).");
 }

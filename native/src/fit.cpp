@@ -182,9 +182,10 @@ FitModel fit_model_from_name(const std::string& name) {
 }
 
 Segmentation segmentation_from_name(const std::string& name) {
+  if (name == "automatic") return Segmentation::automatic;
   if (name == "heat") return Segmentation::heat;
   if (name == "cells") return Segmentation::cells;
-  throw std::invalid_argument("unknown segmentation '" + name + "' (expected heat or cells)");
+  throw std::invalid_argument("unknown segmentation '" + name + "' (expected automatic, heat or cells)");
 }
 
 FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const Segments& E,
@@ -257,7 +258,13 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     result.energy_history.push_back(units.energy_to_caller(final_energy.value));
     result.gradient_norm_history.push_back(units.gradient_to_caller(final_energy.gradient.norm()));
   }
-  if (options.segmentation == Segmentation::heat) {
+  const bool by_heat = options.segmentation == Segmentation::heat ||
+                       (options.segmentation == Segmentation::automatic && V.rows() <= heat_vertex_limit);
+  if (options.segmentation == Segmentation::automatic && !by_heat)
+    result.warnings.push_back("the mesh has " + std::to_string(V.rows()) + " vertices, more than " +
+                              std::to_string(heat_vertex_limit) +
+                              ": vertex groups by nearest sample (segmentation 'heat' forces bone heat)");
+  if (by_heat) {
     HeatOptions heat;
     heat.threads = options.threads;
     heat.labelling = options.labelling;

@@ -180,3 +180,19 @@ def test_heat_segmentation_follows_the_artists_weights_on_the_bundled_human(char
         for segmentation in ("heat", "cells")}
     assert share["heat"] > 0.9
     assert share["heat"] > share["cells"] + 0.04
+
+
+def test_automatic_segmentation_is_heat_up_to_the_limit_and_cells_above_with_a_warning(slab, chain):
+    V, T = slab
+    X, E = chain
+    small = graphcvt.fit(V, T, X, E, model="centring", threads=1)
+    heat = graphcvt.fit(V, T, X, E, model="centring", threads=1, segmentation="heat")
+    np.testing.assert_array_equal(small.vertex_labels, heat.vertex_labels)
+    assert not any("nearest sample" in w for w in small.warnings)
+    # 150,000 more vertices that no triangle uses, on the slab's axis: over the limit, so the cells label them
+    x = np.linspace(-0.95, 0.95, 150_000)
+    big_V = np.vstack([V, np.stack([x, np.zeros_like(x), np.zeros_like(x)], axis=1)])
+    big = graphcvt.fit(big_V, T, X, E, model="centring", threads=1)
+    assert any("vertex groups by nearest sample" in w for w in big.warnings)
+    cells = graphcvt.segment_labels(big_V, T, big.joints, E, segmentation="cells", h=0.02 * np.linalg.norm([2, .6, .6]))
+    np.testing.assert_array_equal(big.vertex_labels, cells)

@@ -20,9 +20,12 @@ enum class FitModel { paper, centring };
 // @throws std::invalid_argument for an unknown name
 FitModel fit_model_from_name(const std::string& name);
 
-// How FitResult::vertex_labels are made. heat: bone heat over the surface (surface_heat.h), the default; cells: each
-// vertex to the segment of its nearest sample, the paper's Voronoi cells (vertex_labels.h).
-enum class Segmentation { heat, cells };
+// How FitResult::vertex_labels are made. heat: bone heat over the surface (surface_heat.h); cells: each vertex to the
+// segment of its nearest sample, the paper's Voronoi cells (vertex_labels.h); automatic (the default): heat up to
+// heat_vertex_limit mesh vertices, cells above with a warning (heat's sparse factor grows to 1.2 GB and 12 s at
+// 560k vertices, docs/performance.md).
+enum class Segmentation { automatic, heat, cells };
+constexpr int heat_vertex_limit = 150000;
 
 // @throws std::invalid_argument for an unknown name
 Segmentation segmentation_from_name(const std::string& name);
@@ -53,7 +56,7 @@ struct FitOptions {
   double move_tolerance = 1e-3;       // centring: stop when no joint moves farther (normalised units)
   int local_iterations = 30;          // centring: rotation/scale and joint updates per evaluation of the cells
   ClipMethod method = ClipMethod::fast;
-  Segmentation segmentation = Segmentation::heat;
+  Segmentation segmentation = Segmentation::automatic;
   std::vector<bool> labelling;  // heat: the segments that may label vertices (empty: all); fit_bones leaves out
                                 // links, whose vertices belong to the bones around them
   int threads = 0;              // 0 = all cores

@@ -51,6 +51,8 @@ def parse_arguments(argv):
                         help="sampling interval as a fraction of the bbox diagonal (default 0.02)")
     parser.add_argument("--bones", choices=("deform", "selected"), default="deform",
                         help="fit every deform bone, or the selected ones as saved in the file")
+    parser.add_argument("--hard-weights", action="store_true",
+                        help="each vertex wholly to its own bone (weight 1.0) instead of the heat's blend")
     parser.add_argument("--segmentation", choices=("automatic", "heat", "cells"), default="automatic",
                         help="vertex groups by bone heat over the surface (heat), by the nearest sample (cells), or "
                              "heat up to 150k vertices and cells above (automatic, the default)")
@@ -136,7 +138,8 @@ def main(argv):
     options = options_module.FitOptions(
         model=arguments.model.upper(), pose_weight=arguments.pose_weight, align=arguments.align, gamma=arguments.gamma,
         keep_shape=arguments.keep_shape, sampling=arguments.sampling, bones=arguments.bones.upper(),
-        write_groups=not arguments.no_groups, segmentation=arguments.segmentation.upper(),
+        write_groups=not arguments.no_groups, smooth_weights=not arguments.hard_weights,
+        segmentation=arguments.segmentation.upper(),
         group_prefix=arguments.group_prefix, bind=not arguments.no_bind,
         keep_other_groups=not arguments.drop_other_groups)
     context = bpy.context

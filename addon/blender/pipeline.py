@@ -5,6 +5,8 @@ compute what to write, then write it; on any failure put back what was written).
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from .. import engine
 from ..core.bones import ArmatureBones
 from ..core.errors import FitError
@@ -76,8 +78,13 @@ def apply(context, prepared, result):
     heads, tails = prepared.bones.local_ends(result["bones"])
     members = None
     if options.write_groups:
-        members = [group_members(labels, result["bone_names"], options.group_prefix)
-                   for labels in prepared.soup.labels_of(result["vertex_labels"])]
+        if options.smooth_weights:
+            bones, weights = result["vertex_weight_groups"], result["vertex_weights"]
+        else:
+            bones, weights = result["vertex_labels"], np.ones(len(result["vertex_labels"]))
+        soup = prepared.soup
+        members = [group_members(part_bones, part_weights, result["bone_names"], options.group_prefix)
+                   for part_bones, part_weights in zip(soup.labels_of(bones), soup.labels_of(weights))]
     snapshot = Snapshot(prepared.armature, prepared.meshes)
     try:
         write_rest_pose(context, prepared.armature, prepared.bones.names, heads, tails,

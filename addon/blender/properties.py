@@ -45,7 +45,11 @@ def fit_properties():
                     "Fit the selected deform bones; the others follow their nearest fitted parent"))),
         "write_groups": BoolProperty(
             name="Vertex Groups", default=_defaults.write_groups,
-            description="Give each fitted bone a vertex group of the vertices it moves, weight 1.0"),
+            description="Give each fitted bone a vertex group of the vertices it moves"),
+        "smooth_weights": BoolProperty(
+            name="Smooth Weights", default=_defaults.smooth_weights,
+            description="Blend up to four bones per vertex with the bone heat's weights, as Automatic Weights "
+                        "does; off: each vertex wholly to its own bone (weight 1.0)"),
         "segmentation": EnumProperty(
             name="Groups From", default=_defaults.segmentation,
             items=(("AUTOMATIC", "Automatic",
@@ -75,7 +79,7 @@ class CVTFitSettings(bpy.types.PropertyGroup):
     __annotations__ = fit_properties()
 
 
-_GROUP_OPTIONS = {"segmentation", "group_prefix", "keep_other_groups"}  # only mean something when groups are written
+_GROUP_OPTIONS = {"smooth_weights", "segmentation", "group_prefix", "keep_other_groups"}  # only mean something when groups are written
 _PAPER_OPTIONS = {"gamma", "keep_shape"}  # only mean something for the paper's energy
 _CENTRING_OPTIONS = {"pose_weight"}  # only for the centring fit
 

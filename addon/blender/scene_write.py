@@ -2,6 +2,8 @@
 """Writing a fit into the scene: the armature's new rest pose, vertex groups, the Armature modifier and the
 parent. Everything written here was computed and checked before (pipeline.apply)."""
 
+import numpy as np
+
 from .modes import editing
 
 
@@ -26,23 +28,24 @@ def write_rest_pose(context, armature, names, heads, tails, record=None):
 
 
 def write_vertex_groups(obj, members, keep_other_groups):
-    """@param members [(group name, vertex indices)]: each vertex in exactly one group, weight 1.0.
+    """@param members [(group name, vertex indices, weights)]: each vertex in its own bone's group at least.
     Groups of those names are emptied and refilled (their index and lock stay), groups of other names are kept
-    or removed."""
-    names = {name for name, _ in members}
+    or removed. Weights are written to 1/1000, one call per distinct value."""
+    names = {name for name, _, _ in members}
     groups = obj.vertex_groups
     if not keep_other_groups:
         for group in [group for group in groups if group.name not in names]:
             groups.remove(group)
     everyone = list(range(len(obj.data.vertices)))
-    for name, indices in members:
+    for name, indices, weights in members:
         group = groups.get(name)
         if group is None:
             group = groups.new(name=name)
         else:
             group.remove(everyone)
-        if len(indices):
-            group.add(indices.tolist(), 1.0, 'REPLACE')
+        rounded = np.round(weights, 3)
+        for value in np.unique(rounded):
+            group.add(indices[rounded == value].tolist(), float(value), 'REPLACE')
 
 
 def follows_armature(obj, armature):

@@ -18,7 +18,8 @@ class FitOptions:
     keep_shape: bool = False       # regularise towards the rig's own joint angles (keep_rest_shape, docs/math.md)
     sampling: float = 0.02         # sampling interval h as a fraction of the bbox diagonal (paper 4.1)
     bones: str = "DEFORM"          # DEFORM: every deform bone; SELECTED: the selected deform bones
-    write_groups: bool = True      # one vertex group per fitted bone, weight 1.0
+    write_groups: bool = True      # one vertex group per fitted bone
+    smooth_weights: bool = True    # the heat's weights (up to four bones per vertex); off: 1.0 for its own bone
     segmentation: str = "AUTOMATIC"  # HEAT: bone heat over the surface; CELLS: the bone of the nearest sample;
                                      # AUTOMATIC: heat up to 150k vertices, CELLS above
     group_prefix: str = ""         # "DEF-" for a Rigify metarig that will be generated

@@ -37,9 +37,10 @@ class Soup:
     label_slices: list
 
     def labels_of(self, labels):
-        """Split one label per row of V into one array per part, in the parts' vertex order."""
+        """Split one label (or one row of labels) per row of V into one array per part, in the parts' vertex
+        order."""
         labels = np.asarray(labels)
-        if labels.shape != (len(self.V),):
+        if labels.ndim == 0 or labels.shape[0] != len(self.V):
             raise FitError(f"the engine returned {labels.shape[0] if labels.ndim else 0} vertex labels for "
                            f"{len(self.V)} vertices")
         return [labels[part] for part in self.label_slices]

@@ -291,6 +291,9 @@ PYBIND11_MODULE(graphcvt, m) {
       .def_property_readonly("sample_mass", [](const FitResult& r) { return to_numpy(r.sample_mass); })
       .def_readonly("sample_centroid", &FitResult::sample_centroid)
       .def_property_readonly("vertex_labels", [](const FitResult& r) { return to_numpy(r.vertex_labels); })
+      .def_property_readonly(
+          "vertex_weights",
+          [](const FitResult& r) { return py::make_tuple(r.vertex_weights.segment, r.vertex_weights.weight); })
       .def_readonly("iterations", &FitResult::iterations)
       .def_readonly("evaluations", &FitResult::evaluations)
       .def_readonly("rounds", &FitResult::rounds)
@@ -355,6 +358,8 @@ PYBIND11_MODULE(graphcvt, m) {
         out["bones"] = placed;
         out["bone_names"] = result.group_names;
         out["vertex_labels"] = to_numpy(result.vertex_labels);
+        out["vertex_weight_groups"] = result.vertex_weights.segment;
+        out["vertex_weights"] = result.vertex_weights.weight;
         out["iterations"] = result.fit.iterations;
         out["evaluations"] = result.fit.evaluations;
         out["rounds"] = result.fit.rounds;

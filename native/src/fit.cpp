@@ -268,9 +268,17 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     HeatOptions heat;
     heat.threads = options.threads;
     heat.labelling = options.labelling;
-    result.vertex_labels = heat_labels(V, T, result.joints, E, heat);
+    result.vertex_weights = heat_weights(V, T, result.joints, E, heat);
+    const auto labels = result.vertex_weights.segment.col(0);
+    result.vertex_labels.assign(labels.begin(), labels.end());
   } else {
     for (int sample : nearest_sample(units.apply(V), P)) result.vertex_labels.push_back(samples.edge[sample]);
+    result.vertex_weights.segment.setConstant(V.rows(), weights_per_vertex, -1);
+    result.vertex_weights.weight.setZero(V.rows(), weights_per_vertex);
+    for (Eigen::Index i = 0; i < V.rows(); ++i) {
+      result.vertex_weights.segment(i, 0) = result.vertex_labels[i];
+      result.vertex_weights.weight(i, 0) = 1;
+    }
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -25,6 +25,21 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   result.vertex_labels.reserve(result.fit.vertex_labels.size());
   for (int segment : result.fit.vertex_labels)
     result.vertex_labels.push_back(group_of_bone[result.graph.segment_bone[segment]]);
+  // The weights' segments become groups; two segments of one group (a bone and the link hanging from it) add up.
+  const VertexWeights& by_segment = result.fit.vertex_weights;
+  VertexWeights& by_group = result.vertex_weights;
+  by_group.segment.setConstant(by_segment.segment.rows(), weights_per_vertex, -1);
+  by_group.weight.setZero(by_segment.segment.rows(), weights_per_vertex);
+  for (Eigen::Index i = 0; i < by_segment.segment.rows(); ++i) {
+    int used = 0;
+    for (int k = 0; k < weights_per_vertex && by_segment.segment(i, k) >= 0; ++k) {
+      const int group = group_of_bone[result.graph.segment_bone[by_segment.segment(i, k)]];
+      int slot = 0;
+      while (slot < used && by_group.segment(i, slot) != group) ++slot;
+      if (slot == used) by_group.segment(i, used++) = group;
+      by_group.weight(i, slot) += by_segment.weight(i, k);
+    }
+  }
   return result;
 }
 

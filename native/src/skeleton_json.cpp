@@ -151,6 +151,14 @@ std::string bone_fit_result_json(const BoneFitResult& result, int indent) {
   document["bones"] = std::move(bones);
   document["bone_names"] = result.group_names;
   document["vertex_labels"] = result.vertex_labels;
+  ordered_json weights = ordered_json::array();
+  for (Eigen::Index i = 0; i < result.vertex_weights.segment.rows(); ++i) {
+    ordered_json pairs = ordered_json::array();
+    for (int k = 0; k < weights_per_vertex && result.vertex_weights.segment(i, k) >= 0; ++k)
+      pairs.push_back({result.vertex_weights.segment(i, k), result.vertex_weights.weight(i, k)});
+    weights.push_back(std::move(pairs));
+  }
+  document["vertex_weights"] = std::move(weights);
   document["joints"] = rows_of(fit.joints);
   document["segments"] = rows_of(result.graph.segments);
   document["samples"] = rows_of(fit.samples);

@@ -132,10 +132,62 @@ double cotangent(const Vec3& o, const Vec3& a, const Vec3& b) {
   return std::clamp(u.dot(v) / std::max(sine, 1e-300), -1e4, 1e4);
 }
 
+// The largest weights of every vertex, largest first; of equal weights the smaller segment first.
+class TopWeights {
+ public:
+  explicit TopWeights(int vertex_count)
+      : segment_(vertex_count * weights_per_vertex, -1), weight_(vertex_count * weights_per_vertex, -1.0) {}
+
+  void offer(int vertex, int segment, double weight) {
+    int* s = &segment_[vertex * weights_per_vertex];
+    double* w = &weight_[vertex * weights_per_vertex];
+    int k = weights_per_vertex;
+    while (k > 0 && (s[k - 1] < 0 || weight > w[k - 1] || (weight == w[k - 1] && segment < s[k - 1]))) --k;
+    if (k == weights_per_vertex) return;
+    for (int m = weights_per_vertex - 1; m > k; --m) s[m] = s[m - 1], w[m] = w[m - 1];
+    s[k] = segment;
+    w[k] = weight;
+  }
+
+  void merge(const TopWeights& other) {
+    for (std::size_t v = 0; v < segment_.size() / weights_per_vertex; ++v)
+      for (int k = 0; k < weights_per_vertex; ++k)
+        if (other.segment_[v * weights_per_vertex + k] >= 0)
+          offer(static_cast<int>(v), other.segment_[v * weights_per_vertex + k],
+                other.weight_[v * weights_per_vertex + k]);
+  }
+
+  // The vertex's weights of at least 0.025 of their sum (the largest always), scaled to sum 1; -1 and 0 pad.
+  template <typename Segments, typename Weights>
+  void write(int vertex, Segments&& segments, Weights&& weights) const {
+    const int* s = &segment_[vertex * weights_per_vertex];
+    const double* w = &weight_[vertex * weights_per_vertex];
+    double total = 0;
+    for (int k = 0; k < weights_per_vertex; ++k)
+      if (s[k] >= 0 && w[k] > 0) total += w[k];
+    double kept = 0;
+    for (int k = 0; k < weights_per_vertex; ++k) {
+      const bool keep = s[k] >= 0 && (k == 0 || (w[k] > 0 && w[k] >= 0.025 * total));
+      segments[k] = keep ? s[k] : -1;
+      weights[k] = keep ? std::max(w[k], 0.0) : 0.0;
+      kept += weights[k];
+    }
+    if (kept > 0) {
+      for (int k = 0; k < weights_per_vertex; ++k) weights[k] /= kept;
+    } else {
+      weights[0] = 1;  // a vertex no heat reached keeps its label whole
+    }
+  }
+
+ private:
+  std::vector<int> segment_;
+  std::vector<double> weight_;
+};
+
 }  // namespace
 
-std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& X, const Segments& E,
-                             const HeatOptions& options) {
+VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X, const Segments& E,
+                           const HeatOptions& options) {
   validate_soup(V, T);
   validate_graph(X, E);
   if (!options.labelling.empty() && options.labelling.size() != static_cast<std::size_t>(E.rows()))
@@ -232,13 +284,11 @@ std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& 
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L + diagonal_part);
   if (solver.info() != Eigen::Success) throw std::runtime_error("heat segmentation: the surface system is singular");
 
-  // One solve per segment; each vertex keeps the segment of the largest weight (the first among equals).
-  std::vector<double> best(n, -1.0);
-  std::vector<int> label(n, 0);
+  // One solve per segment; each vertex keeps its largest weights (of equal ones, the first segment's).
+  TopWeights top(n);
 #pragma omp parallel num_threads(thread_count)
   {
-    std::vector<double> my_best(n, -1.0);
-    std::vector<int> my_label(n, 0);
+    TopWeights mine(n);
 #pragma omp for schedule(dynamic, 1)
     for (int k = 0; k < static_cast<int>(labelling.size()); ++k) {
       const int e = labelling[k];
@@ -248,17 +298,22 @@ std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& 
           if (s == e) rhs[i] = source[i] / seen[i].segments.size();
       if (rhs.isZero()) continue;
       const Eigen::VectorXd w = solver.solve(rhs);
-      for (int i = 0; i < n; ++i)
-        if (w[i] > my_best[i]) my_best[i] = w[i], my_label[i] = e;
+      for (int i = 0; i < n; ++i) mine.offer(i, e, w[i]);
     }
 #pragma omp critical
-    for (int i = 0; i < n; ++i)
-      if (my_best[i] > best[i] || (my_best[i] == best[i] && my_label[i] < label[i]))
-        best[i] = my_best[i], label[i] = my_label[i];
+    top.merge(mine);
   }
-  std::vector<int> labels(V.rows());
-  for (Eigen::Index i = 0; i < V.rows(); ++i) labels[i] = label[soup.weld[i]];
-  return labels;
+  VertexWeights weights;
+  weights.segment.resize(V.rows(), weights_per_vertex);
+  weights.weight.resize(V.rows(), weights_per_vertex);
+  for (Eigen::Index i = 0; i < V.rows(); ++i) top.write(soup.weld[i], weights.segment.row(i), weights.weight.row(i));
+  return weights;
+}
+
+std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& X, const Segments& E,
+                             const HeatOptions& options) {
+  const VertexWeights weights = heat_weights(V, T, X, E, options);
+  return std::vector<int>(weights.segment.col(0).begin(), weights.segment.col(0).end());
 }
 
 }  // namespace graphcvt

@@ -30,6 +30,27 @@ TEST(surface_heat, splits_a_bar_at_the_joint_of_its_two_segments) {
   }
 }
 
+TEST(surface_heat, weights_sum_to_one_lead_with_the_label_and_blend_towards_the_joint) {
+  const Bar bar;
+  const VertexWeights weights = heat_weights(bar.mesh.V, bar.mesh.T, bar.X, bar.E);
+  const std::vector<int> labels = heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E);
+  double near_joint = 0, far_from_it = 0;
+  int near_count = 0, far_count = 0;
+  for (Eigen::Index i = 0; i < bar.mesh.V.rows(); ++i) {
+    EXPECT_NEAR(weights.weight.row(i).sum(), 1.0, 1e-12);
+    EXPECT_EQ(weights.segment(i, 0), labels[i]);
+    for (int k = 1; k < weights_per_vertex; ++k) {
+      EXPECT_LE(weights.weight(i, k), weights.weight(i, k - 1));
+      EXPECT_EQ(weights.segment(i, k) < 0, weights.weight(i, k) == 0);
+    }
+    const double x = bar.mesh.V(i, 0), second = weights.weight(i, 1);
+    if (std::abs(x - 2) < 0.3) near_joint += second, ++near_count;
+    if (x < 1 || x > 3) far_from_it += second, ++far_count;
+  }
+  EXPECT_GT(near_joint / near_count, 0.1);  // blended near the joint
+  EXPECT_LT(far_from_it / far_count, 0.2 * near_joint / near_count) << far_from_it / far_count;  // hardly at the ends
+}
+
 TEST(surface_heat, a_soup_of_loose_triangles_and_an_inward_soup_label_as_the_mesh_does) {
   const Bar bar;
   const std::vector<int> labels = heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E);

@@ -19,6 +19,9 @@ def test_fits_the_bundled_character(cli, character, tmp_path):
     assert set(result["bones"]) == {j["name"] for j in joints}
     assert len(result["vertex_labels"]) == json.loads(skeleton.read_text())["stats"]["vertices"]
     assert 0 <= min(result["vertex_labels"]) and max(result["vertex_labels"]) < len(result["bone_names"])
+    for label, pairs in zip(result["vertex_labels"], result["vertex_weights"]):
+        assert pairs[0][0] == label and 1 <= len(pairs) <= 4
+        assert abs(sum(w for _, w in pairs) - 1) < 1e-9
     assert result["iterations"] > 0 and result["seconds"] > 0
     assert result["energy_history"][-1] < result["energy_history"][0]
     assert np.isfinite([b["head"] + b["tail"] for b in result["bones"].values()]).all()

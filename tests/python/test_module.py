@@ -196,3 +196,20 @@ def test_automatic_segmentation_is_heat_up_to_the_limit_and_cells_above_with_a_w
     assert any("vertex groups by nearest sample" in w for w in big.warnings)
     cells = graphcvt.segment_labels(big_V, T, big.joints, E, segmentation="cells", h=0.02 * np.linalg.norm([2, .6, .6]))
     np.testing.assert_array_equal(big.vertex_labels, cells)
+
+
+def test_fit_bones_gives_each_vertex_up_to_four_weights_led_by_its_label(character):
+    mesh, rig = character
+    V, T = graphcvt.read_mesh(str(mesh))
+    joints = json.loads(rig.read_text())["joints"]
+    bones = [dict(name=j["name"], parent=None if j["parent"] is None else joints[j["parent"]]["name"],
+                  head=j["head"], tail=j["tail"], connected=j["use_connect"], deform=j["use_deform"]) for j in joints]
+    for segmentation in ("heat", "cells"):
+        r = graphcvt.fit_bones(V, T, bones, model="paper", move_joints=False, segmentation=segmentation)
+        groups, weights = r["vertex_weight_groups"], r["vertex_weights"]
+        assert groups.shape == weights.shape == (len(V), 4)
+        np.testing.assert_array_equal(groups[:, 0], r["vertex_labels"])
+        np.testing.assert_allclose(weights.sum(axis=1), 1.0, atol=1e-12)
+        assert ((groups < 0) == (weights == 0)).all() and (groups < len(r["bone_names"])).all()
+        blended = (groups[:, 1] >= 0).mean()
+        assert (blended > 0.2) if segmentation == "heat" else (blended == 0)

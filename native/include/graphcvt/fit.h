@@ -8,6 +8,7 @@
 
 #include "graphcvt/clipped_cells.h"
 #include "graphcvt/sampling.h"
+#include "graphcvt/surface_heat.h"
 #include "graphcvt/types.h"
 
 namespace graphcvt {
@@ -72,6 +73,8 @@ struct FitResult {
   std::vector<double> sample_mass;  // m_k of each sample's clipped cell
   Points sample_centroid;           // c_k
   std::vector<int> vertex_labels;   // segment of each mesh vertex (FitOptions::segmentation)
+  VertexWeights vertex_weights;     // up to four segments per mesh vertex and their weights, largest first
+                                    // (surface_heat.h); the cells give each vertex its label whole
   int iterations = 0;               // L-BFGS iterations over all rounds (centring: fixed-point iterations)
   int evaluations = 0;              // F + grad F evaluations
   int rounds = 0;

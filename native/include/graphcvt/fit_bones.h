@@ -14,6 +14,8 @@ struct BoneFitResult {
   std::vector<std::pair<Vec3, Vec3>> head_tail;  // new (head, tail) per input bone
   std::vector<std::string> group_names;          // the fitted bones, which receive vertex groups
   std::vector<int> vertex_labels;                // per mesh vertex: index into group_names
+  VertexWeights vertex_weights;                  // per mesh vertex: up to four groups (index into group_names,
+                                                 // -1 pads) and their weights, summing to 1, largest first
   FitResult fit;                                 // the graph fit underneath
   SkeletonGraph graph;
 };

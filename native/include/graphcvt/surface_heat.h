@@ -17,6 +17,18 @@ struct HeatOptions {
   int threads = 0;  // 0 = all cores
 };
 
+// Skin weights from the heat: per vertex its (at most) four segments of largest w_e, those of at least 0.025 kept and
+// scaled to sum 1 (as Blender's Automatic Weights drops weights below 0.025), largest first; -1 and 0 pad.
+constexpr int weights_per_vertex = 4;
+struct VertexWeights {
+  Eigen::Matrix<int, Eigen::Dynamic, weights_per_vertex, Eigen::RowMajor> segment;
+  Eigen::Matrix<double, Eigen::Dynamic, weights_per_vertex, Eigen::RowMajor> weight;
+};
+
+// heat_labels' weights (below), and the labels are their first column.
+VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X, const Segments& E,
+                           const HeatOptions& options = {});
+
 // Per vertex of V, the segment of E whose heat weight w_e is largest there, where for every segment e
 // (-Delta + H) w_e = H p_e on the surface (Delta the cotangent Laplacian, H_i = kappa n_i / d_i^2 from the distance
 // d_i to the nearest segments that vertex i sees, p_e,i = 1/n_i where e is one of them). Vertices at the same

@@ -11,17 +11,28 @@ errors = module("core.errors")
 
 def test_every_vertex_is_in_exactly_one_group_in_bone_order():
     labels = np.array([2, 0, 2, 2, 0], dtype=np.int32)
-    members = groups.group_members(labels, ["spine", "arm", "leg"], prefix="DEF-")
-    assert [name for name, _ in members] == ["DEF-spine", "DEF-arm", "DEF-leg"]
+    members = groups.group_members(labels, np.ones(5), ["spine", "arm", "leg"], prefix="DEF-")
+    assert [name for name, _, _ in members] == ["DEF-spine", "DEF-arm", "DEF-leg"]
     np.testing.assert_array_equal(members[0][1], [1, 4])
     assert len(members[1][1]) == 0  # a bone with no vertex on this object still gets its (empty) group
     np.testing.assert_array_equal(members[2][1], [0, 2, 3])
-    everyone = np.sort(np.concatenate([indices for _, indices in members]))
+    everyone = np.sort(np.concatenate([indices for _, indices, _ in members]))
     np.testing.assert_array_equal(everyone, np.arange(len(labels)))
+    assert all((weights == 1).all() for _, _, weights in members)
+
+
+def test_weighted_vertices_are_in_each_of_their_bones_groups_with_their_weights():
+    bones = np.array([[1, 0, -1], [0, -1, -1], [2, 1, 0]])
+    weights = np.array([[0.7, 0.3, 0.0], [1.0, 0.0, 0.0], [0.5, 0.3, 0.2]])
+    members = groups.group_members(bones, weights, ["a", "b", "c"])
+    by_name = {name: dict(zip(indices.tolist(), values.tolist())) for name, indices, values in members}
+    assert by_name == {"a": {0: 0.3, 1: 1.0, 2: 0.2}, "b": {0: 0.7, 2: 0.3}, "c": {2: 0.5}}
 
 
 def test_labels_outside_the_fitted_bones_are_refused():
     with pytest.raises(errors.FitError, match="vertex 1 with bone 3"):
-        groups.group_members(np.array([0, 3]), ["a", "b"])
+        groups.group_members(np.array([0, 3]), np.ones(2), ["a", "b"])
     with pytest.raises(errors.FitError, match="vertex 0 with bone -1"):
-        groups.group_members(np.array([-1, 0]), ["a", "b"])
+        groups.group_members(np.array([-1, 0]), np.ones(2), ["a", "b"])
+    with pytest.raises(errors.FitError, match="vertex 1 with bone 5"):
+        groups.group_members(np.array([[0, -1], [1, 5]]), np.ones((2, 2)), ["a", "b"])

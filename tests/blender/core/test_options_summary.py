@@ -12,8 +12,8 @@ summary = module("core.summary")
 
 def test_options_read_from_any_object_with_the_same_attribute_names():
     chosen = dict(model="PAPER", pose_weight=2.0, align=True, gamma=0.5, keep_shape=True, sampling=0.01,
-                  bones="SELECTED", write_groups=False, segmentation="CELLS", group_prefix="DEF-", bind=False,
-                  keep_other_groups=False)
+                  bones="SELECTED", write_groups=False, smooth_weights=False, segmentation="CELLS",
+                  group_prefix="DEF-", bind=False, keep_other_groups=False)
     read = options.FitOptions.from_object(types.SimpleNamespace(**chosen, unrelated=1))
     assert read == options.FitOptions(**chosen)
     arguments = read.engine_arguments()

@@ -164,6 +164,15 @@ def group_memberships(obj):
     return weights
 
 
+def assert_blended(weights):
+    """Every vertex in one to four groups, its weights summing to 1 (written to 1/1000), and some in more than one:
+    the heat's smooth weights."""
+    counts = (weights > 0).sum(axis=1)
+    assert ((counts >= 1) & (counts <= 4)).all()
+    assert np.abs(weights.sum(axis=1) - 1).max() < 0.005
+    assert (counts > 1).any()
+
+
 OBJECT_FIELDS = ("name", "groups", "weights", "modifiers", "parent", "parent_type", "parent_bone", "matrix_world")
 
 

@@ -55,7 +55,7 @@ def test_batch_fits_a_saved_file_and_writes_a_report(chick_file, tmp_path):
     assert max(np.linalg.norm(fitted[name][0] - saved[name][0]) for name in fitted) > 1e-3
     weights = bs.group_memberships(mesh)
     fitted_groups = np.array([group.name in entry["fitted_bones"] for group in mesh.vertex_groups])
-    assert ((weights[:, fitted_groups] > 0).sum(axis=1) == 1).all()
+    bs.assert_blended(weights[:, fitted_groups])
     bpy.ops.wm.read_homefile(use_empty=True)
 
 

@@ -61,8 +61,7 @@ def test_fit_writes_bones_groups_and_binding_and_keeps_the_rig(displaced):
         assert np.dot(z, expected / np.linalg.norm(expected)) > 1 - 1e-4, b.name
     for obj in meshes:
         weights = bs.group_memberships(obj)
-        assert ((weights > 0).sum(axis=1) == 1).all(), obj.name
-        assert set(weights[weights > 0]) == {1.0}
+        bs.assert_blended(weights)
         assert {g.name for g in obj.vertex_groups} >= set(weighted)
         assert [m.object for m in obj.modifiers if m.type == 'ARMATURE'] == [armature]
         assert obj.parent == armature

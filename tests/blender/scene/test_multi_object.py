@@ -26,7 +26,8 @@ def test_separate_objects_fit_as_one_soup(empty_scene):
     counts = {obj.name: len(obj.data.vertices) for obj in pieces}
 
     bs.select(pieces + [armature], armature)
-    assert bpy.ops.object.cvt_fit_armature(**REFIT) == {'FINISHED'}
+    # Smooth Weights off: each vertex wholly in its own bone's group, which shows each piece's owners plainly
+    assert bpy.ops.object.cvt_fit_armature(smooth_weights=False, **REFIT) == {'FINISHED'}
 
     assert bs.mean_joint_error(bs.world_ends(armature, weighted), reference) < before
     owners = set()
@@ -34,6 +35,7 @@ def test_separate_objects_fit_as_one_soup(empty_scene):
         weights = bs.group_memberships(obj)
         assert len(obj.data.vertices) == counts[obj.name]
         assert ((weights > 0).sum(axis=1) == 1).all(), obj.name
+        assert set(weights[weights > 0]) == {1.0}, obj.name
         used = {obj.vertex_groups[i].name for i in np.flatnonzero((weights > 0).any(axis=0))}
         assert used <= set(weighted), obj.name
         owners.add(frozenset(used))

@@ -48,7 +48,7 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
     assert {group.name for group in body.vertex_groups} == own_groups | fitted_groups
     weights = bs.group_memberships(body)
     in_fitted = np.array([group.name in fitted_groups for group in body.vertex_groups])
-    assert ((weights[:, in_fitted] > 0).sum(axis=1) == 1).all()
+    bs.assert_blended(weights[:, in_fitted])
     assert not any(m.type == 'ARMATURE' for m in body.modifiers) and body.parent is None
 
     bs.select([metarig], metarig)

@@ -108,12 +108,14 @@ def main():
         heat_seconds = time.monotonic() - start
         heat = heaviest_groups(body, made)
         h = 0.02 * np.linalg.norm(V.max(0) - V.min(0))
+        start = time.monotonic()
         ours = our_bones(graphcvt, V, T, joints, weighted, "heat", h)
+        ours_seconds = time.monotonic() - start
         cells = our_bones(graphcvt, V, T, joints, weighted, "cells", h)
         row = {"character": name, "vertices": len(V),
                "heat_unweighted": int((heat < 0).sum()), "heat_failed": bool((heat < 0).any()),
                "heat_S": float(np.mean(heat[scored] == truth[scored])), "heat_seconds": heat_seconds,
-               "ours_S": float(np.mean(ours[scored] == truth[scored])),
+               "ours_S": float(np.mean(ours[scored] == truth[scored])), "ours_seconds": ours_seconds,
                "cells_S": float(np.mean(cells[scored] == truth[scored]))}
         rows.append(row)
         print(f"{name[-50:]:50s} heat S {100 * row['heat_S']:5.1f}% unweighted {row['heat_unweighted']:5d}"
@@ -127,6 +129,8 @@ def main():
               f"{100 * np.mean([r['heat_S'] for r in failed]):.1f}%, ours {100 * np.mean([r['ours_S'] for r in failed]):.1f}%"
               f" (every vertex assigned), ours below 80% on {sum(r['ours_S'] < 0.8 for r in failed)}: "
               + ", ".join(f"{r['character']} {100 * r['ours_S']:.1f}%" for r in failed if r['ours_S'] < 0.8))
+    print(f"seconds over all {len(rows)} meshes, in this run: bone heat {sum(r['heat_seconds'] for r in rows):.2f}, "
+          f"ours {sum(r['ours_seconds'] for r in rows):.2f} (all cores)")
     if arguments.json:
         arguments.json.write_text(json.dumps(rows, indent=2))
 

@@ -102,6 +102,18 @@ TEST(surface_heat, a_vertex_of_no_triangle_goes_to_its_nearest_segment) {
   EXPECT_EQ(heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E).back(), 1);
 }
 
+TEST(surface_heat, one_and_two_threads_give_the_same_bits) {
+  const Mesh mesh = merged(Bar().mesh, tessellated_box(Vec3(4.5, 0, 0), Vec3(5, 1, 1), 2));
+  const Bar bar;
+  HeatOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const VertexWeights a = heat_weights(mesh.V, mesh.T, bar.X, bar.E, one);
+  const VertexWeights b = heat_weights(mesh.V, mesh.T, bar.X, bar.E, two);
+  EXPECT_EQ(a.segment, b.segment);
+  EXPECT_EQ(a.weight, b.weight);
+}
+
 TEST(surface_heat, bad_input_is_refused_with_a_reason) {
   const Bar bar;
   EXPECT_THROW(heat_labels(bar.mesh.V, bar.mesh.T, bar.X, Segments(0, 2)), std::invalid_argument);

@@ -36,6 +36,10 @@ _OPTIONS = {
     "align": (BoolProperty, "Align First", dict(
         description="First move the armature as a whole (one scale and a translation, or axis scales for CVT "
                     "Energy) to fit the meshes: for an armature that starts far off or at the wrong size")),
+    "mirror": (BoolProperty, "Mirror", dict(
+        description="Where the meshes are their own mirror image across the x, y or z plane through their middle, "
+                    "make the fitted armature symmetric too: each bone and its other side (Arm.L and Arm.R) "
+                    "averaged, bones on the middle put onto it")),
     "gamma": (FloatProperty, "Gamma", dict(
         min=0.0, soft_max=0.2, step=0.1, precision=3,
         description="Weight of the regularisation that keeps each joint near the mean of its neighbours")),

@@ -1,6 +1,6 @@
 // graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--gamma G] [--h H]
 // [--h-fraction F] [--method fast|pipeline|reference]
-//              [--segmentation automatic|heat|cells] [--threads N] [--max-iterations N] [--no-links]
+//              [--segmentation automatic|heat|cells] [--threads N] [--max-iterations N] [--no-links] [--no-mirror]
 // Fits the skeleton's bones into the mesh and writes the result document (docs/formats.md). Any failure: one line
 // on stderr and a non-zero exit code.
 #include <cmath>
@@ -21,7 +21,7 @@ constexpr const char* usage =
     "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--gamma G] "
     "[--h H] [--h-fraction F]\n"
     "                    [--method fast|pipeline|reference] [--segmentation automatic|heat|cells] [--threads N] "
-    "[--max-iterations N] [--no-links]\n";
+    "[--max-iterations N] [--no-links] [--no-mirror]\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -79,6 +79,8 @@ Arguments parse_arguments(int argc, char** argv) {
       args.options.max_iterations = static_cast<int>(parse_number(flag, value()));
     else if (flag == "--no-links")
       args.skeleton_options.link_unconnected = false;
+    else if (flag == "--no-mirror")
+      args.options.mirror = false;
     else if (!flag.empty() && flag[0] == '-')
       throw UsageError("unknown option " + flag);
     else

@@ -120,8 +120,9 @@ auto run_released(std::optional<py::function> progress, FitOptions& options, Wor
 FitOptions fit_options(const std::string& model, double gamma, bool keep_rest_shape, bool align, bool move_joints,
                        std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
                        const std::string& method, int threads, double shape_weight, double axial_weight,
-                       double pose_weight, const std::string& segmentation) {
+                       double pose_weight, const std::string& segmentation, bool mirror) {
   FitOptions options;
+  options.mirror = mirror;
   options.model = fit_model_from_name(model);
   options.segmentation = segmentation_from_name(segmentation);
   options.shape_weight = shape_weight;
@@ -302,6 +303,7 @@ PYBIND11_MODULE(graphcvt, m) {
                              [](const FitResult& r) { return to_numpy(r.gradient_norm_history); })
       .def_readonly("volume", &FitResult::volume)
       .def_readonly("flipped", &FitResult::flipped)
+      .def_readonly("mirror_axis", &FitResult::mirror_axis)
       .def_readonly("cancelled", &FitResult::cancelled)
       .def_readonly("warnings", &FitResult::warnings)
       .def_readonly("seconds", &FitResult::seconds);
@@ -312,13 +314,13 @@ PYBIND11_MODULE(graphcvt, m) {
          bool keep_rest_shape, bool align, bool move_joints, std::optional<double> h, double h_fraction,
          std::optional<std::vector<int>> fixed, int max_iterations, int max_rounds, const std::string& method,
          int threads, std::optional<py::function> progress, const std::string& model, double shape_weight,
-         double axial_weight, double pose_weight, const std::string& segmentation) {
+         double axial_weight, double pose_weight, const std::string& segmentation, bool mirror) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
         FitOptions options =
             fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
-                        method, threads, shape_weight, axial_weight, pose_weight, segmentation);
+                        method, threads, shape_weight, axial_weight, pose_weight, segmentation, mirror);
         if (fixed) options.fixed_joints = *fixed;
         return run_released(progress, options,
                             [&] { return fit_graph(vertices, triangles, joints, segments, options); });
@@ -329,7 +331,7 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("max_iterations") = 200, py::arg("max_rounds") = 8, py::arg("method") = "fast", py::arg("threads") = 0,
       py::arg("progress") = py::none(), py::arg("model") = "paper", py::arg("shape_weight") = FitOptions{}.shape_weight,
       py::arg("axial_weight") = FitOptions{}.axial_weight, py::arg("pose_weight") = FitOptions{}.pose_weight,
-      py::arg("segmentation") = "automatic",
+      py::arg("segmentation") = "automatic", py::arg("mirror") = FitOptions{}.mirror,
       "Fits graph (X, E) into the soup (V, T): model 'paper' minimises F (Eq. 6) with L-BFGS, 'centring' centres "
       "the segments keeping the graph's shape; h in mesh units (None: h_fraction of the bbox diagonal); fixed: "
       "joints that stay put; progress(round, iteration, F) -> bool.");
@@ -340,13 +342,13 @@ PYBIND11_MODULE(graphcvt, m) {
          bool align, bool move_joints, std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
          const std::string& method, int threads, bool link_unconnected, std::optional<py::function> progress,
          const std::string& model, double shape_weight, double axial_weight, double pose_weight,
-         const std::string& segmentation) {
+         const std::string& segmentation, bool mirror) {
         const Points vertices = to_points(V, "V");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const std::vector<Bone> bones = to_bones(bone_list);
         FitOptions options =
             fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
-                        method, threads, shape_weight, axial_weight, pose_weight, segmentation);
+                        method, threads, shape_weight, axial_weight, pose_weight, segmentation, mirror);
         SkeletonOptions skeleton_options;
         skeleton_options.link_unconnected = link_unconnected;
         const BoneFitResult result = run_released(
@@ -375,6 +377,7 @@ PYBIND11_MODULE(graphcvt, m) {
         out["seconds"] = result.fit.seconds;
         out["volume"] = result.fit.volume;
         out["flipped"] = result.fit.flipped;
+        out["mirror_axis"] = result.fit.mirror_axis;
         out["warnings"] = result.fit.warnings;
         out["cancelled"] = result.fit.cancelled;
         return out;
@@ -385,6 +388,7 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("link_unconnected") = true, py::arg("progress") = py::none(), py::arg("model") = "paper",
       py::arg("shape_weight") = FitOptions{}.shape_weight, py::arg("axial_weight") = FitOptions{}.axial_weight,
       py::arg("pose_weight") = FitOptions{}.pose_weight, py::arg("segmentation") = "automatic",
+      py::arg("mirror") = FitOptions{}.mirror,
       "Fits an armature given as a list of dicts {name, parent, head, tail, connected, deform, fit}: returns "
       "dict(bones={name: (head, tail)}, bone_names, vertex_labels (index into bone_names), iterations, energy, ...).");
 }

@@ -1,5 +1,6 @@
 #include "graphcvt/fit.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -12,6 +13,7 @@
 #include "graphcvt/energy.h"
 #include "graphcvt/graph.h"
 #include "graphcvt/joint_parametrisation.h"
+#include "graphcvt/mirror_symmetry.h"
 #include "graphcvt/observed_line_search.h"
 #include "graphcvt/surface_heat.h"
 #include "graphcvt/vertex_labels.h"
@@ -193,6 +195,10 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const auto start = std::chrono::steady_clock::now();
   validate_graph(X, E);
   check_options(options, X.rows());
+  for (const auto& [i, j] : options.mirror_pairs)
+    if (std::min(i, j) < 0 || std::max(i, j) >= X.rows())
+      throw std::invalid_argument("mirror pair (" + std::to_string(i) + ", " + std::to_string(j) +
+                                  ") out of range [0, " + std::to_string(X.rows()) + ")");
   if (!options.labelling.empty() && options.labelling.size() != static_cast<std::size_t>(E.rows()))
     throw std::invalid_argument("labelling has " + std::to_string(options.labelling.size()) + " entries for " +
                                 std::to_string(E.rows()) + " segments");
@@ -200,7 +206,8 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const auto [lo, hi] = soup_bounding_box(V, T);
   if (!((hi - lo).norm() > 0)) throw std::invalid_argument("mesh encloses no volume: all its vertices coincide");
   const Normalisation units{0.5 * (lo + hi), 1.0 / (hi - lo).norm()};
-  const Domain domain = prepare_domain(units.apply(V), T, options.method == ClipMethod::fast);
+  const Points unit_V = units.apply(V);
+  const Domain domain = prepare_domain(unit_V, T, options.method == ClipMethod::fast);
   const double h = options.h > 0 ? options.h * units.scale : options.h_fraction;
 
   std::vector<bool> is_fixed(X.rows(), false);
@@ -241,6 +248,29 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     return result;
   }
 
+  const bool joints_moved = options.model == FitModel::centring || options.move_joints || options.align;
+  if (options.mirror && joints_moved) {
+    // In units of the diagonal: the mesh matches its image to 0.5%; mates lie within 8% of each other's image.
+    if (const auto plane = mirror_plane(unit_V, T, 0.005)) {
+      Segments bones(E.rows(), 2);  // the segments that label vertices; links (fit_bones) may shorten
+      Eigen::Index count = 0;
+      for (Eigen::Index e = 0; e < E.rows(); ++e)
+        if (options.labelling.empty() || options.labelling[e]) bones.row(count++) = E.row(e);
+      bones.conservativeResize(count, 2);
+      const Points symmetric =
+          symmetrised(joints, mirror_pairs(joints, bones, *plane, 0.08, options.mirror_pairs), *plane, is_fixed);
+      Eigen::Index collapsed = -1;
+      for (Eigen::Index e = 0; e < E.rows() && collapsed < 0; ++e)
+        if (!((symmetric.row(E(e, 1)) - symmetric.row(E(e, 0))).norm() > 1e-6)) collapsed = e;
+      if (collapsed < 0) {
+        joints = symmetric;
+        result.mirror_axis = plane->axis;
+      } else {
+        result.warnings.push_back("not made symmetric: segment " + std::to_string(collapsed) +
+                                  " would collapse onto the mirror plane");
+      }
+    }
+  }
   const Energy final_energy = evaluate_energy(domain, joints, E, samples, options.gamma, options.method,
                                               options.threads, options.keep_rest_shape ? &rest : nullptr);
   const Points P = sample_positions(joints, E, samples);
@@ -272,7 +302,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     const auto labels = result.vertex_weights.segment.col(0);
     result.vertex_labels.assign(labels.begin(), labels.end());
   } else {
-    for (int sample : nearest_sample(units.apply(V), P)) result.vertex_labels.push_back(samples.edge[sample]);
+    for (int sample : nearest_sample(unit_V, P)) result.vertex_labels.push_back(samples.edge[sample]);
     result.vertex_weights.segment.setConstant(V.rows(), weights_per_vertex, -1);
     result.vertex_weights.weight.setZero(V.rows(), weights_per_vertex);
     for (Eigen::Index i = 0; i < V.rows(); ++i) {

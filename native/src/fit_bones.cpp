@@ -1,6 +1,38 @@
 #include "graphcvt/fit_bones.h"
 
+#include <unordered_map>
+
+#include "graphcvt/mirror_symmetry.h"
+
 namespace graphcvt {
+
+namespace {
+
+// Joint pairs from bone names (Blender's X-Axis Mirror pairs "Arm.L" with "Arm.R"): a fitted bone's ends with
+// those of its namesake on the other side. In a rig that names its sides, a joint of no sided bone (Spine, Neck)
+// is on the plane.
+MirrorPairs pairs_by_name(const std::vector<Bone>& bones, const SkeletonGraph& graph) {
+  std::unordered_map<std::string, int> index;
+  for (std::size_t b = 0; b < bones.size(); ++b) index[bones[b].name] = static_cast<int>(b);
+  MirrorPairs pairs;
+  std::vector<bool> sided(graph.joints.rows(), false);
+  for (int b : graph.fitted_bones) {
+    const std::string other_name = flipped_side_name(bones[b].name);
+    if (other_name.empty()) continue;
+    sided[graph.bone_head_joint[b]] = sided[graph.bone_tail_joint[b]] = true;
+    const auto other = index.find(other_name);
+    if (other == index.end() || other->second < b || graph.bone_head_joint[other->second] < 0) continue;
+    pairs.emplace_back(graph.bone_head_joint[b], graph.bone_head_joint[other->second]);
+    pairs.emplace_back(graph.bone_tail_joint[b], graph.bone_tail_joint[other->second]);
+  }
+  if (pairs.empty()) return pairs;
+  for (int b : graph.fitted_bones)
+    for (int j : {graph.bone_head_joint[b], graph.bone_tail_joint[b]})
+      if (!sided[j]) pairs.emplace_back(j, j);
+  return pairs;
+}
+
+}  // namespace
 
 BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones, const FitOptions& options,
                         const SkeletonOptions& skeleton_options) {
@@ -11,6 +43,8 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   fit_options.labelling.assign(result.graph.segment_is_link.size(), true);
   for (std::size_t e = 0; e < fit_options.labelling.size(); ++e)
     fit_options.labelling[e] = !result.graph.segment_is_link[e];
+  if (fit_options.mirror && fit_options.mirror_pairs.empty())
+    fit_options.mirror_pairs = pairs_by_name(bones, result.graph);
   result.fit = fit_graph(V, T, result.graph.joints, result.graph.segments, fit_options);
   const Points& joints = result.fit.cancelled ? result.graph.joints : result.fit.joints;
   result.head_tail = graph_to_bones(bones, result.graph, joints);

@@ -170,6 +170,7 @@ std::string bone_fit_result_json(const BoneFitResult& result, int indent) {
   document["gradient_norm_history"] = fit.gradient_norm_history;
   document["volume"] = fit.volume;
   document["flipped"] = fit.flipped;
+  document["mirror_axis"] = fit.mirror_axis;
   document["cancelled"] = fit.cancelled;
   document["warnings"] = fit.warnings;
   document["seconds"] = fit.seconds;

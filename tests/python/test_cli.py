@@ -25,6 +25,18 @@ def test_fits_the_bundled_character(cli, character, tmp_path):
     assert result["iterations"] > 0 and result["seconds"] > 0
     assert result["energy_history"][-1] < result["energy_history"][0]
     assert np.isfinite([b["head"] + b["tail"] for b in result["bones"].values()]).all()
+    assert result["mirror_axis"] == 0  # the human is its own mirror image across x = 0
+
+
+def test_no_mirror_leaves_the_fit_as_it_comes(cli, character, tmp_path):
+    mesh, skeleton = character
+    out = tmp_path / "result.json"
+    r = run(cli, mesh, skeleton, "-o", out, "--model", "centring", "--no-mirror")
+    assert r.returncode == 0, r.stderr
+    result = json.loads(out.read_text())
+    assert result["mirror_axis"] == -1
+    left, right = result["bones"]["UpperArm.L"]["tail"], result["bones"]["UpperArm.R"]["tail"]
+    assert abs(left[0] + right[0]) > 1e-6  # the artist's rig is not exactly symmetric, nor is its fit
 
 
 def test_reference_method_gives_the_same_first_energy(cli, character, tmp_path):

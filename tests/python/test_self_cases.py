@@ -42,3 +42,40 @@ def test_own_rig_scaled_and_jittered_is_fitted_back_closer(name):
     print(f"{name}: J {100 * before / diagonal:.2f}% -> {100 * after / diagonal:.2f}% of the diagonal")
     assert after < before
     assert not fit["cancelled"] and fit["iterations"] > 0
+
+
+def test_mirror_makes_the_fitted_rig_symmetric_and_closer_to_the_artists(character):
+    """The bundled human is its own mirror image across x = 0, and so is its artist's rig: the mirrored fit pairs
+    Arm.L with Arm.R by name and puts the spine on the plane, and lands nearer the artist's joints than the fit as it
+    comes (docs/accuracy.md, "Mirror")."""
+    mesh, rig = character
+    V, T = graphcvt.read_mesh(str(mesh))
+    truth, weighted = cases.artist_bones(rig)
+    start = [dict(b) for b in truth]
+    cases.hang_floating_bones(start)
+    cases.perturbed(start, V, np.random.default_rng(zlib.crc32(b"Male_Casual")))
+    diagonal = np.linalg.norm(V.max(0) - V.min(0))
+    fits = {mirror: graphcvt.fit_bones(V, T, [dict(b) for b in start], model="centring", pose_weight=1.0, align=True,
+                                       threads=1, mirror=mirror) for mirror in (False, True)}
+    assert fits[True]["mirror_axis"] == 0 and fits[False]["mirror_axis"] == -1
+    bones = fits[True]["bones"]
+    centre = (V.min(0) + V.max(0)) / 2
+    fitted = [t["name"] for t, w in zip(truth, weighted) if w]
+    apart = {}  # each left bone's head from the image of its right one, in units of D
+    for name in fitted:
+        head = np.array(bones[name][0]) - centre
+        if name.endswith(".L"):
+            apart[name] = np.abs(head * [-1, 1, 1] - (np.array(bones[name[:-2] + ".R"][0]) - centre)).max() / diagonal
+        elif name in ("Body", "Hips", "Abdomen", "Torso", "Neck", "Head"):
+            assert abs(head[0]) < 1e-12 * diagonal, name  # on the plane
+    # This rig is connected at the elbow and the hand on one side only: there the sides meet as groups, in their
+    # means (mirror_symmetry.h), and the heads come within 2% of D; everywhere else they are exact.
+    assert max(apart.values()) < 0.02, apart
+    assert sum(d < 1e-12 for d in apart.values()) >= 0.6 * len(apart), apart
+    loose = fits[False]["bones"]
+    assert max(abs(loose[n][0][0] + loose[n[:-2] + ".R"][0][0]) for n in fitted if n.endswith(".L")) > 1e-3 * diagonal
+
+    def error(placed):
+        return np.mean([np.linalg.norm(np.subtract(placed[t["name"]][0], t["head"])) for t, w in zip(truth, weighted) if w])
+
+    assert error(bones) < error(loose)

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "graphcvt/clipped_cells.h"
@@ -33,12 +34,16 @@ Segmentation segmentation_from_name(const std::string& name);
 
 struct FitOptions {
   FitModel model = FitModel::paper;
-  double gamma = 0.02;                // regularisation weight (Eq. 6), 3D default of the paper
-  bool keep_rest_shape = false;       // measure R from the starting graph's Laplacian (regularisation.h)
-  bool align = false;                 // first move the graph as a whole (ignored when joints are fixed). paper:
-                                      // axis scales and translation minimising F (joint_parametrisation.h);
-                                      // centring: one scale and a translation by the same centring (centring_fit.h)
-  bool move_joints = true;            // then move the joints one by one (the paper's fit)
+  double gamma = 0.02;           // regularisation weight (Eq. 6), 3D default of the paper
+  bool keep_rest_shape = false;  // measure R from the starting graph's Laplacian (regularisation.h)
+  bool align = false;            // first move the graph as a whole (ignored when joints are fixed). paper:
+                                 // axis scales and translation minimising F (joint_parametrisation.h);
+                                 // centring: one scale and a translation by the same centring (centring_fit.h)
+  bool move_joints = true;       // then move the joints one by one (the paper's fit)
+  bool mirror = true;            // where the mesh is its own mirror image about an axis plane through its
+                                 // bbox centre, make the fitted joints so (mirror_symmetry.h)
+  std::vector<std::pair<int, int>> mirror_pairs;  // with mirror: joints known to be each other's image
+                                                  // (fit_bones: by bone names); the others pair by position
   double h = 0;                       // sampling interval in mesh units; <= 0: h_fraction of the bbox diagonal
   double h_fraction = 0.02;           // section 4.1
   std::vector<int> fixed_joints;      // joints that do not move
@@ -84,6 +89,8 @@ struct FitResult {
                                               // largest joint move of each iteration, caller's units)
   double volume = 0;                          // |Omega|
   bool flipped = false;                       // the soup faced inward and was flipped
+  int mirror_axis = -1;                       // the axis normal to the mirror plane the joints were made
+                                              // symmetric about (FitOptions::mirror), -1 for none
   bool cancelled = false;
   std::vector<std::string> warnings;
   double seconds = 0;

@@ -43,6 +43,13 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
             middle = (head + tail) / 2 - centre
             assert side * middle[0] > 0, name
             assert side * (head - centre)[0] > -0.01 * width and side * (tail - centre)[0] > -0.01 * width, name
+    # The human is its own mirror image across x = 0 and the metarig names its sides: the fit is symmetric (Mirror,
+    # on by default), so the generated rig's controls mirror too.
+    for name in names:
+        if name.endswith(".L") and name[:-2] + ".R" in names:
+            for left, right in zip(ends[name], ends[name[:-2] + ".R"]):
+                np.testing.assert_allclose((left - centre) * [-1, 1, 1], right - centre, atol=1e-6 * width,
+                                           err_msg=name)
     assert {bone.name: bone.rigify_type for bone in metarig.pose.bones} == rigify_types
     fitted_groups = {"DEF-" + name for name in names}
     assert {group.name for group in body.vertex_groups} == own_groups | fitted_groups

@@ -44,6 +44,9 @@ def parse_arguments(argv):
                         help="centring: how firmly the rig keeps its pose as a whole (default 0: limbs may turn)")
     parser.add_argument("--align", action="store_true",
                         help="first move the rig as a whole into the meshes (one that starts far off)")
+    parser.add_argument("--cell-reach", type=float, default=0.0,
+                        help="centring: cut each bone's cells to this far across it, a fraction of the size "
+                             "(default 0: whole cells; 0.03 for a rig that already stands about right)")
     parser.add_argument("--no-mirror", action="store_true",
                         help="leave the fit as it is where the meshes are their own mirror image")
     parser.add_argument("--gamma", type=float, default=0.02, help="paper: regularisation weight (default 0.02)")
@@ -138,7 +141,7 @@ def main(argv):
     pipeline = import_module(".blender.pipeline", package.__name__)
     options_module = import_module(".core.options", package.__name__)
     options = options_module.FitOptions(
-        model=arguments.model.upper(), pose_weight=arguments.pose_weight, align=arguments.align, mirror=not arguments.no_mirror,
+        model=arguments.model.upper(), pose_weight=arguments.pose_weight, align=arguments.align, mirror=not arguments.no_mirror, cell_reach=arguments.cell_reach,
         gamma=arguments.gamma,
         keep_shape=arguments.keep_shape, sampling=arguments.sampling, bones=arguments.bones.upper(),
         write_groups=not arguments.no_groups, smooth_weights=not arguments.hard_weights,

@@ -17,6 +17,7 @@ add_library(graphcvt SHARED
   src/joint_parametrisation.cpp
   src/rigid_shape.cpp
   src/centring_fit.cpp
+  src/surface_distance.cpp
   src/mirror_symmetry.cpp
   src/fit.cpp
   src/vertex_labels.cpp

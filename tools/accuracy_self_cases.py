@@ -7,7 +7,7 @@ before and after; J5 = share of them within 5% of D; S = share of vertices whose
 the fitted skeleton, the starting one and the artist's own (the segmentation as the fit returns it, unmoved).
 
     /usr/bin/python3 tools/accuracy_self_cases.py [--cross] [--model paper|centring] [--pose-weight W]
-                                                  [--align] [--no-mirror] [--gamma G] [--keep-shape] [--data DIR] [NAME ...]
+                                                  [--align] [--no-mirror] [--cell-reach R] [--gamma G] [--keep-shape] [--data DIR] [NAME ...]
 
 Bones whose skin weights sum to zero are not fitted (they follow their fitted ancestor); a fitted bone with no
 fitted ancestor is hung from the nearest end of an already placed fitted bone. Needs build/python."""
@@ -138,6 +138,8 @@ def main():
     parser.add_argument("--axial-weight", type=float, default=0.2)
     parser.add_argument("--pose-weight", type=float, default=1.0)
     parser.add_argument("--align", action="store_true", help="move the rig as a whole first (FitOptions::align)")
+    parser.add_argument("--cell-reach", type=float, help="centring: cut cells to this far across their bone (fraction "
+                        "of D; 0: whole cells; default: the module's)")
     parser.add_argument("--no-mirror", action="store_true", help="leave the fit as it is where the mesh is symmetric")
     parser.add_argument("--max-iterations", type=int, default=200)
     parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
@@ -160,7 +162,8 @@ def main():
             r = graphcvt.fit_bones(V, T, start, gamma=args.gamma, keep_rest_shape=args.keep_shape, threads=1,
                                    model=args.model, shape_weight=args.shape_weight, axial_weight=args.axial_weight,
                                    pose_weight=args.pose_weight, max_iterations=args.max_iterations,
-                                   align=args.align, mirror=not args.no_mirror)
+                                   align=args.align, mirror=not args.no_mirror,
+                                   **({} if args.cell_reach is None else dict(cell_reach=args.cell_reach)))
         except (ValueError, RuntimeError) as error:
             failures += 1
             print(f"{name[-60:]:60s} failed: {error}", flush=True)

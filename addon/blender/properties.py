@@ -40,6 +40,12 @@ _OPTIONS = {
         description="Where the meshes are their own mirror image across the x, y or z plane through their middle, "
                     "make the fitted armature symmetric too: each bone and its other side (Arm.L and Arm.R) "
                     "averaged, bones on the middle put onto it")),
+    "cell_reach": (FloatProperty, "Cell Reach", dict(
+        min=0.0, soft_max=0.1, step=0.1, precision=3,
+        description="Centre, Keep Shape: how far across each bone its part of the body reaches, as a fraction of "
+                    "the meshes' size. 0 (the default) uses whole cells, for a template placed roughly; 0.03 keeps "
+                    "each bone centred in its own limb, not drawn into the body beyond it, for an armature that "
+                    "already stands about right (with Keep Pose 1)")),
     "gamma": (FloatProperty, "Gamma", dict(
         min=0.0, soft_max=0.2, step=0.1, precision=3,
         description="Weight of the regularisation that keeps each joint near the mean of its neighbours")),
@@ -79,7 +85,7 @@ class CVTFitSettings(bpy.types.PropertyGroup):
 
 _GROUP_OPTIONS = {"smooth_weights", "segmentation", "group_prefix", "keep_other_groups"}  # only mean something when groups are written
 _PAPER_OPTIONS = {"gamma", "keep_shape"}  # only mean something for the paper's energy
-_CENTRING_OPTIONS = {"pose_weight"}  # only for the centring fit
+_CENTRING_OPTIONS = {"pose_weight", "cell_reach"}  # only for the centring fit
 
 
 def draw_options(layout, owner):

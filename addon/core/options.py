@@ -15,6 +15,7 @@ class FitOptions:
     pose_weight: float = 0.0       # CENTRING: how firmly the armature keeps its pose as a whole (0: limbs may turn)
     align: bool = False            # first move the armature as a whole into the meshes (an armature placed far off)
     mirror: bool = True            # make the fit symmetric where the meshes are their own mirror image
+    cell_reach: float = 0.0        # CENTRING: cut each bone's cells to this far across it (fraction of the size)
     gamma: float = 0.02            # PAPER: regularisation weight (paper Eq. 6)
     keep_shape: bool = False       # regularise towards the rig's own joint angles (keep_rest_shape, docs/math.md)
     sampling: float = 0.02         # sampling interval h as a fraction of the bbox diagonal (paper 4.1)
@@ -40,6 +41,7 @@ class FitOptions:
         """Keyword arguments of graphcvt.fit_bones that these options set."""
         return {"model": self.model.lower(), "segmentation": self.segmentation.lower(),
                 "pose_weight": float(self.pose_weight), "align": bool(self.align), "mirror": bool(self.mirror),
+                "cell_reach": float(self.cell_reach),
                 "gamma": float(self.gamma),
                 "keep_rest_shape": bool(self.keep_shape),
                 "h": None, "h_fraction": float(self.sampling),

@@ -120,9 +120,10 @@ auto run_released(std::optional<py::function> progress, FitOptions& options, Wor
 FitOptions fit_options(const std::string& model, double gamma, bool keep_rest_shape, bool align, bool move_joints,
                        std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
                        const std::string& method, int threads, double shape_weight, double axial_weight,
-                       double pose_weight, const std::string& segmentation, bool mirror) {
+                       double pose_weight, const std::string& segmentation, bool mirror, double cell_reach) {
   FitOptions options;
   options.mirror = mirror;
+  options.cell_reach = cell_reach;
   options.model = fit_model_from_name(model);
   options.segmentation = segmentation_from_name(segmentation);
   options.shape_weight = shape_weight;
@@ -314,13 +315,13 @@ PYBIND11_MODULE(graphcvt, m) {
          bool keep_rest_shape, bool align, bool move_joints, std::optional<double> h, double h_fraction,
          std::optional<std::vector<int>> fixed, int max_iterations, int max_rounds, const std::string& method,
          int threads, std::optional<py::function> progress, const std::string& model, double shape_weight,
-         double axial_weight, double pose_weight, const std::string& segmentation, bool mirror) {
+         double axial_weight, double pose_weight, const std::string& segmentation, bool mirror, double cell_reach) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
         FitOptions options =
             fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
-                        method, threads, shape_weight, axial_weight, pose_weight, segmentation, mirror);
+                        method, threads, shape_weight, axial_weight, pose_weight, segmentation, mirror, cell_reach);
         if (fixed) options.fixed_joints = *fixed;
         return run_released(progress, options,
                             [&] { return fit_graph(vertices, triangles, joints, segments, options); });
@@ -332,6 +333,7 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("progress") = py::none(), py::arg("model") = "paper", py::arg("shape_weight") = FitOptions{}.shape_weight,
       py::arg("axial_weight") = FitOptions{}.axial_weight, py::arg("pose_weight") = FitOptions{}.pose_weight,
       py::arg("segmentation") = "automatic", py::arg("mirror") = FitOptions{}.mirror,
+      py::arg("cell_reach") = FitOptions{}.cell_reach,
       "Fits graph (X, E) into the soup (V, T): model 'paper' minimises F (Eq. 6) with L-BFGS, 'centring' centres "
       "the segments keeping the graph's shape; h in mesh units (None: h_fraction of the bbox diagonal); fixed: "
       "joints that stay put; progress(round, iteration, F) -> bool.");
@@ -342,13 +344,13 @@ PYBIND11_MODULE(graphcvt, m) {
          bool align, bool move_joints, std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
          const std::string& method, int threads, bool link_unconnected, std::optional<py::function> progress,
          const std::string& model, double shape_weight, double axial_weight, double pose_weight,
-         const std::string& segmentation, bool mirror) {
+         const std::string& segmentation, bool mirror, double cell_reach) {
         const Points vertices = to_points(V, "V");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const std::vector<Bone> bones = to_bones(bone_list);
         FitOptions options =
             fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
-                        method, threads, shape_weight, axial_weight, pose_weight, segmentation, mirror);
+                        method, threads, shape_weight, axial_weight, pose_weight, segmentation, mirror, cell_reach);
         SkeletonOptions skeleton_options;
         skeleton_options.link_unconnected = link_unconnected;
         const BoneFitResult result = run_released(
@@ -388,7 +390,7 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("link_unconnected") = true, py::arg("progress") = py::none(), py::arg("model") = "paper",
       py::arg("shape_weight") = FitOptions{}.shape_weight, py::arg("axial_weight") = FitOptions{}.axial_weight,
       py::arg("pose_weight") = FitOptions{}.pose_weight, py::arg("segmentation") = "automatic",
-      py::arg("mirror") = FitOptions{}.mirror,
+      py::arg("mirror") = FitOptions{}.mirror, py::arg("cell_reach") = FitOptions{}.cell_reach,
       "Fits an armature given as a list of dicts {name, parent, head, tail, connected, deform, fit}: returns "
       "dict(bones={name: (head, tail)}, bone_names, vertex_labels (index into bone_names), iterations, energy, ...).");
 }

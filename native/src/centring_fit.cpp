@@ -87,6 +87,32 @@ class NormalEquations {
 
 double largest_move(const Points& a, const Points& b) { return (a - b).rowwise().norm().maxCoeff(); }
 
+// The cells the centring asks of (centring_fit.h): each sample's Voronoi cell in the mesh, with cell_reach cut
+// across its bone to the square prism of half-side cell_reach about it, so that the bulk beyond a limb's root does
+// not draw the limb in. A segment none of whose samples' cut cells holds mesh (a bone far off) keeps whole cells,
+// which draw it in.
+std::vector<CellMoments> centring_cells(const Domain& domain, const FitOptions& options, const Points& X,
+                                        const Segments& E, const Samples& samples, const Points& P) {
+  if (!(options.cell_reach > 0)) return clipped_cells(domain, P, options.method, options.threads);
+  CellCuts cuts;
+  cuts.reach.assign(P.rows(), options.cell_reach);
+  cuts.axes.resize(P.rows(), 3);
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    cuts.axes.row(k) = (X.row(E(samples.edge[k], 1)) - X.row(E(samples.edge[k], 0))).normalized();
+  std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads, cuts);
+  std::vector<bool> reaches(E.rows(), false);  // a segment with some sample whose cut cell holds mesh
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (cells[k].mass > 0) reaches[samples.edge[k]] = true;
+  bool some_empty = false;
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (!reaches[samples.edge[k]]) cuts.reach[k] = 0, some_empty = true;
+  if (!some_empty) return cells;
+  const std::vector<CellMoments> whole = clipped_cells(domain, P, options.method, options.threads, cuts);
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (cuts.reach[k] == 0) cells[k] = whole[k];
+  return cells;
+}
+
 // Bones end inside the body: a joint the fit leaves outside the mesh (winding number 0) moves towards the centroid
 // of its nearest sample's cell, just past the point where that path enters the mesh (found by bisection).
 void move_joints_inside(const Domain& domain, const Segments& E, const Samples& samples, const FitOptions& options,
@@ -163,7 +189,7 @@ Points aligned_as_a_whole(const Domain& domain, const Points& start, const Segme
   for (int step = 1; step <= options.max_iterations; ++step) {
     ++iteration;
     const Points P = sample_positions(X, E, samples);
-    const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);
+    const std::vector<CellMoments> cells = centring_cells(domain, options, X, E, samples, P);
     ++result.evaluations;
     Eigen::Matrix4d M = options.damping * Eigen::Matrix4d::Identity();
     Parameters b = options.damping * theta;
@@ -229,7 +255,7 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
     for (int step = 1; step <= options.max_iterations; ++step) {
       ++iteration;
       const Points P = sample_positions(X, E, samples);
-      const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);
+      const std::vector<CellMoments> cells = centring_cells(domain, options, X, E, samples, P);
       ++result.evaluations;
 
       NormalEquations system(X, is_fixed);

@@ -21,18 +21,38 @@ ClipMethod clip_method_from_name(const std::string& name) {
 
 namespace {
 
-std::vector<BisectorPlane> site_planes(const Points& P, const VoronoiNeighbours& voronoi, int site) {
+std::vector<BisectorPlane> site_planes(const Points& P, const VoronoiNeighbours& voronoi, int site,
+                                       const CellCuts& cuts) {
   const Vec3 p = P.row(voronoi.site_point[site]);
   std::vector<BisectorPlane> planes;
-  planes.reserve(voronoi.site_neighbours[site].size());
+  planes.reserve(voronoi.site_neighbours[site].size() + 6);
   for (int neighbour : voronoi.site_neighbours[site])
     planes.emplace_back(p, Vec3(P.row(voronoi.site_point[neighbour])));
+  const int point = voronoi.site_point[site];
+  const double reach = cuts.reach.empty() ? 0.0 : cuts.reach[point];
+  if (!(reach > 0)) return planes;
+  std::vector<Vec3> across{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+  if (cuts.axes.rows() > 0) {
+    const Vec3 axis = cuts.axes.row(point);
+    const Vec3 u = axis.unitOrthogonal();
+    across = {u, axis.cross(u)};
+  }
+  for (const Vec3& direction : across)
+    for (double sign : {-1.0, 1.0})
+      planes.push_back(BisectorPlane::through(p + sign * reach * direction, sign * direction));
   return planes;
 }
 
 }  // namespace
 
-std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads) {
+std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads,
+                                       const CellCuts& cuts) {
+  if (!cuts.reach.empty() && cuts.reach.size() != static_cast<std::size_t>(P.rows()))
+    throw std::invalid_argument("cell cuts have " + std::to_string(cuts.reach.size()) + " reaches for " +
+                                std::to_string(P.rows()) + " points");
+  if (cuts.axes.rows() > 0 && cuts.axes.rows() != P.rows())
+    throw std::invalid_argument("cell cuts have " + std::to_string(cuts.axes.rows()) + " axes for " +
+                                std::to_string(P.rows()) + " points");
   if (P.rows() == 0) throw std::invalid_argument("no points to compute cells for");
   if (method == ClipMethod::fast && !domain.indexed)
     throw std::logic_error("the fast clipper needs a domain prepared with its tree (prepare_domain with_tree)");
@@ -52,7 +72,7 @@ std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, Cl
     for (int site = 0; site < site_count; ++site) {
       try {
         const Vec3 p = P.row(voronoi.site_point[site]);
-        const std::vector<BisectorPlane> planes = site_planes(P, voronoi, site);
+        const std::vector<BisectorPlane> planes = site_planes(P, voronoi, site, cuts);
         if (method == ClipMethod::reference)
           site_cells[site] = clip_cell_reference(domain, p, planes);
         else if (method == ClipMethod::fast && domain.tree)

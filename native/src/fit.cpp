@@ -40,6 +40,7 @@ void check_options(const FitOptions& options, Eigen::Index joint_count) {
   require(std::isfinite(options.pose_weight) && options.pose_weight >= 0,
           "pose_weight must be finite and non-negative");
   require(std::isfinite(options.damping) && options.damping > 0, "damping must be finite and positive");
+  require(std::isfinite(options.cell_reach) && options.cell_reach >= 0, "cell_reach must be finite and non-negative");
   require(options.local_iterations >= 1, "local_iterations must be at least 1");
   require(std::isfinite(options.move_tolerance) && options.move_tolerance >= 0,
           "move_tolerance must be finite and non-negative");
@@ -248,20 +249,23 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     return result;
   }
 
+  // The segments that label vertices; links (fit_bones) may shorten, even to nothing, where the fit brings the
+  // two ends they join together.
+  std::vector<int> labelling;
+  for (Eigen::Index e = 0; e < E.rows(); ++e)
+    if (options.labelling.empty() || options.labelling[e]) labelling.push_back(static_cast<int>(e));
+  Segments bones(static_cast<Eigen::Index>(labelling.size()), 2);
+  for (std::size_t k = 0; k < labelling.size(); ++k) bones.row(k) = E.row(labelling[k]);
+
   const bool joints_moved = options.model == FitModel::centring || options.move_joints || options.align;
   if (options.mirror && joints_moved) {
     // In units of the diagonal: the mesh matches its image to 0.5%; mates lie within 8% of each other's image.
     if (const auto plane = mirror_plane(unit_V, T, 0.005)) {
-      Segments bones(E.rows(), 2);  // the segments that label vertices; links (fit_bones) may shorten
-      Eigen::Index count = 0;
-      for (Eigen::Index e = 0; e < E.rows(); ++e)
-        if (options.labelling.empty() || options.labelling[e]) bones.row(count++) = E.row(e);
-      bones.conservativeResize(count, 2);
       const Points symmetric =
           symmetrised(joints, mirror_pairs(joints, bones, *plane, 0.08, options.mirror_pairs), *plane, is_fixed);
       Eigen::Index collapsed = -1;
-      for (Eigen::Index e = 0; e < E.rows() && collapsed < 0; ++e)
-        if (!((symmetric.row(E(e, 1)) - symmetric.row(E(e, 0))).norm() > 1e-6)) collapsed = e;
+      for (Eigen::Index k = 0; k < bones.rows() && collapsed < 0; ++k)
+        if (!((symmetric.row(bones(k, 1)) - symmetric.row(bones(k, 0))).norm() > 1e-6)) collapsed = labelling[k];
       if (collapsed < 0) {
         joints = symmetric;
         result.mirror_axis = plane->axis;
@@ -297,8 +301,10 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   if (by_heat) {
     HeatOptions heat;
     heat.threads = options.threads;
-    heat.labelling = options.labelling;
-    result.vertex_weights = heat_weights(V, T, result.joints, E, heat);
+    result.vertex_weights = heat_weights(V, T, result.joints, bones, heat);
+    for (Eigen::Index i = 0; i < V.rows(); ++i)  // back from the labelling segments to all
+      for (int k = 0; k < weights_per_vertex; ++k)
+        if (int& segment = result.vertex_weights.segment(i, k); segment >= 0) segment = labelling[segment];
     const auto labels = result.vertex_weights.segment.col(0);
     result.vertex_labels.assign(labels.begin(), labels.end());
   } else {

@@ -1,24 +1,14 @@
 #include "graphcvt/mirror_symmetry.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include <algorithm>
 #include <cctype>
 #include <limits>
 
+#include "graphcvt/surface_distance.h"
+
 namespace graphcvt {
 
 namespace {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using TriangleList = std::vector<Kernel::Triangle_3>;
-using Tree =
-    CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_triangle_primitive<Kernel, TriangleList::const_iterator>>>;
-
-Kernel::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
 
 bool is_separator(char c) { return c == '.' || c == '_' || c == '-' || c == ' '; }
 
@@ -57,16 +47,12 @@ bool equal_ignoring_case(const std::string& a, std::size_t at, const std::string
 
 std::optional<MirrorPlane> mirror_plane(const Points& V, const Triangles& T, double tolerance, double min_share,
                                         int probes) {
-  TriangleList triangles;
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (Eigen::Index t = 0; t < T.rows(); ++t) {
-    const Vec3 a = V.row(T(t, 0)), b = V.row(T(t, 1)), c = V.row(T(t, 2));
-    for (const Vec3& p : {a, b, c}) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    if ((b - a).cross(c - a).squaredNorm() > 0) triangles.emplace_back(point(a), point(b), point(c));
-  }
-  if (triangles.empty() || V.rows() == 0) return std::nullopt;
-  Tree tree(triangles.begin(), triangles.end());
-  tree.accelerate_distance_queries();
+  for (Eigen::Index t = 0; t < T.rows(); ++t)
+    for (int c = 0; c < 3; ++c)
+      lo = lo.cwiseMin(V.row(T(t, c)).transpose()), hi = hi.cwiseMax(V.row(T(t, c)).transpose());
+  const SurfaceDistance distance(V, T);
+  if (distance.empty() || V.rows() == 0) return std::nullopt;
   const Eigen::Index stride = std::max<Eigen::Index>(1, V.rows() / std::max(1, probes));
   std::optional<MirrorPlane> best;
   double best_share = 0;
@@ -74,7 +60,7 @@ std::optional<MirrorPlane> mirror_plane(const Points& V, const Triangles& T, dou
     const MirrorPlane plane{axis, 0.5 * (lo[axis] + hi[axis])};
     int probed = 0, matched = 0;
     for (Eigen::Index i = 0; i < V.rows(); i += stride, ++probed)
-      matched += tree.squared_distance(point(plane.mirrored(V.row(i)))) <= tolerance * tolerance;
+      matched += distance(plane.mirrored(V.row(i))) <= tolerance;
     const double share = static_cast<double>(matched) / probed;
     if (share >= min_share && share > best_share) best_share = share, best = plane;  // ties: the earlier axis
   }

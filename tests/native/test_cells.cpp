@@ -79,11 +79,12 @@ TEST(cells, points_on_a_line_in_a_box_give_analytic_slabs) {
   }
 }
 
-void expect_fast_equals_reference(const Mesh& mesh, const Points& P, const std::string& what) {
+void expect_fast_equals_reference(const Mesh& mesh, const Points& P, const std::string& what,
+                                  const CellCuts& cuts = {}) {
   const Domain domain = prepare_domain(mesh.V, mesh.T, true);
-  const std::vector<CellMoments> reference = clipped_cells(domain, P, ClipMethod::reference);
+  const std::vector<CellMoments> reference = clipped_cells(domain, P, ClipMethod::reference, 0, cuts);
   for (ClipMethod method : {ClipMethod::fast, ClipMethod::pipeline}) {
-    const std::vector<CellMoments> fast = clipped_cells(domain, P, method);
+    const std::vector<CellMoments> fast = clipped_cells(domain, P, method, 0, cuts);
     const double diagonal = domain.bbox_diagonal();
     // Relative to the whole: a cell's mass against |Omega|, its moment against |Omega| diag, its energy against
     // |Omega| diag^2 (a nearly empty cell has no meaningful relative error of its own).
@@ -135,6 +136,39 @@ TEST(cells, coplanar_points_give_prism_cells) {
   P << 0.25, 0.25, 0.5, 0.75, 0.25, 0.5, 0.25, 0.75, 0.5, 0.75, 0.75, 0.5;
   for (ClipMethod method : {ClipMethod::fast, ClipMethod::reference})
     for (const CellMoments& cell : clipped_cells(domain, P, method)) EXPECT_NEAR(cell.mass, 0.25, 1e-12);
+}
+
+TEST(cells, cells_cut_to_a_cube_or_a_prism_about_their_point_are_exact_and_the_same_by_every_method) {
+  const Mesh mesh = l_solid();
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
+  Points P(2, 3);
+  P << 0.5, 0.5, 0.5, 0.1, 1.5, 0.5;  // one deep inside, one 0.1 from the face x = 0
+  for (ClipMethod method : {ClipMethod::fast, ClipMethod::pipeline, ClipMethod::reference}) {
+    const std::vector<CellMoments> cells = clipped_cells(domain, P, method, 1, CellCuts{{0.2, 0.2}, Points()});
+    EXPECT_NEAR(cells[0].mass, 0.4 * 0.4 * 0.4, 1e-12);
+    EXPECT_TRUE(cells[0].centroid_or(Vec3::Zero()).isApprox(Vec3(0.5, 0.5, 0.5), 1e-12));
+    EXPECT_NEAR(cells[1].mass, 0.3 * 0.4 * 0.4, 1e-12);  // x in [0, 0.3]
+    EXPECT_NEAR(cells[1].centroid_or(Vec3::Zero()).x(), 0.15, 1e-12);
+  }
+  // Across an axis: the square prism about the line through the point. In the cube [-1, 1]^3, along x: 2 x 0.4 x 0.4.
+  const Mesh cube = box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
+  const Domain cube_domain = prepare_domain(cube.V, cube.T, true);
+  Points centre(1, 3), along_x(1, 3);
+  centre << 0, 0.5, 0;
+  along_x << 1, 0, 0;
+  for (ClipMethod method : {ClipMethod::fast, ClipMethod::pipeline, ClipMethod::reference}) {
+    const CellMoments cell = clipped_cells(cube_domain, centre, method, 1, CellCuts{{0.2}, along_x})[0];
+    EXPECT_NEAR(cell.mass, 2 * 0.4 * 0.4, 1e-12);
+    EXPECT_TRUE(cell.centroid_or(Vec3::Zero()).isApprox(Vec3(0, 0.5, 0), 1e-12));
+  }
+  for (const auto& [name, solid] : closed_meshes()) {
+    const Domain solid_domain = prepare_domain(solid.V, solid.T, true);
+    const Points P = random_points(30, solid_domain.bbox_min, solid_domain.bbox_max, 11);
+    const std::vector<double> reach(30, 0.15);
+    expect_fast_equals_reference(solid, P, name + " (cubes, reach 0.15)", CellCuts{reach, Points()});
+    const Points axes = random_points(30, Vec3::Constant(-1), Vec3::Constant(1), 4).rowwise().normalized();
+    expect_fast_equals_reference(solid, P, name + " (prisms, reach 0.15)", CellCuts{reach, axes});
+  }
 }
 
 TEST(cells, single_point_cell_is_the_whole_domain) {

@@ -85,6 +85,30 @@ TEST(centring_fit, chain_in_an_elongated_box_is_centred_and_keeps_its_proportion
   EXPECT_LT(fit.gradient_norm_history.back(), fit.gradient_norm_history.front());  // the moves shrink
 }
 
+// Cells cut across their bone (cell_reach, in units of the diagonal 4.1): a box thinner than the reach centres the
+// chain as whole cells do; in a box thicker than the reach on both sides of the bone, nothing pulls it across and it
+// stays off the axis; and samples outside the mesh keep their whole cells, which draw a graph far off back in.
+TEST(centring_fit, cells_cut_across_the_bone_centre_a_limb_thinner_than_the_reach_and_leave_a_thicker_one) {
+  const Mesh thin = box(Vec3(-2, -0.3, -0.3), Vec3(2, 0.3, 0.3));
+  Points X(3, 3);
+  X << -1.1, 0.12, -0.1, 0.0, 0.1, -0.08, 1.1, 0.08, -0.06;
+  const Segments E = chain(3);
+  FitOptions options = centring();
+  options.cell_reach = 0.2;  // 0.82 in the box's units, beyond its sides from anywhere inside
+  const FitResult centred = fit_graph(thin.V, thin.T, X, E, options);
+  for (Eigen::Index j = 0; j < 3; ++j) EXPECT_LT(std::hypot(centred.joints(j, 1), centred.joints(j, 2)), 0.02);
+  const Mesh thick = box(Vec3(-2, -1.5, -1.5), Vec3(2, 1.5, 1.5));  // diagonal 5.83: the reach 0.03 is 0.17
+  options.cell_reach = 0.03;
+  const FitResult kept = fit_graph(thick.V, thick.T, X, E, options);
+  for (Eigen::Index j = 0; j < 3; ++j)  // still off the axis, by at least what it started with (0.1 to 0.16)
+    EXPECT_GT(std::hypot(kept.joints(j, 1), kept.joints(j, 2)), 0.09) << "joint " << j;
+  Points far(3, 3);
+  far << 4, 3, 0, 5, 3, 0, 6, 3.5, 0;
+  const FitResult drawn = fit_graph(thin.V, thin.T, far, E, options);
+  EXPECT_TRUE(drawn.joints.allFinite());
+  EXPECT_LT(drawn.joints.rowwise().norm().maxCoeff(), far.rowwise().norm().minCoeff());
+}
+
 // An L-shaped template of the right shape, shifted and turned, goes back into the two arms of the L solid.
 TEST(centring_fit, a_turned_l_template_lands_in_the_arms_of_the_l_solid) {
   const Mesh mesh = l_solid();  // arms of width 1 along x and y from the unit square at the origin

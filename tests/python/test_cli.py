@@ -72,6 +72,7 @@ def test_mesh_without_volume(cli, character, tmp_path):
 
 def test_bad_option_values(cli, character):
     one_line_error(run(cli, character[0], character[1], "--gamma", "abc"), "--gamma needs a number")
+    one_line_error(run(cli, character[0], character[1], "--cell-reach", "-1"), "cell_reach must be finite and non-negative")
     one_line_error(run(cli, character[0], character[1], "--method", "slow"), "unknown clipping method")
     one_line_error(run(cli, character[0], character[1], "--segmentation", "voronoi"), "unknown segmentation")
     one_line_error(run(cli, character[0]), "expected MESH and SKELETON.json")

@@ -22,23 +22,29 @@ CHARACTERS = ["Animated_Men_Characters_-_Feb_2019__Male_Casual", "Farm_Animals_A
               "Goblin_Animated__Patreon_Exclusive___Goblin", "Fish_Pack_Animated_-_Apr_2018__Shark"]
 
 
+def self_case(mesh, rig, seed_name):
+    """The mesh, the artist's bones and which carry weight, the scaled and jittered start, and the diagonal."""
+    V, T = graphcvt.read_mesh(str(mesh))
+    truth, weighted = cases.artist_bones(rig)
+    start = [dict(b) for b in truth]
+    cases.hang_floating_bones(start)
+    cases.perturbed(start, V, np.random.default_rng(zlib.crc32(seed_name.encode())))
+    return V, T, truth, weighted, start, np.linalg.norm(V.max(0) - V.min(0))
+
+
+def head_error(placed, truth, weighted):
+    """Mean distance of the weight-carrying bones' heads (placed: name -> head) to the artist's."""
+    return np.mean([np.linalg.norm(np.subtract(placed[t["name"]], t["head"])) for t, w in zip(truth, weighted) if w])
+
+
 @pytest.mark.parametrize("name", CHARACTERS)
 def test_own_rig_scaled_and_jittered_is_fitted_back_closer(name):
     if not (DATA / f"{name}.obj").exists():
         pytest.skip("shared character data not found")
-    V, T = graphcvt.read_mesh(str(DATA / f"{name}.obj"))
-    truth, weighted = cases.artist_bones(DATA / f"{name}.json")
-    start = [dict(b) for b in truth]
-    cases.hang_floating_bones(start)
-    cases.perturbed(start, V, np.random.default_rng(zlib.crc32(name.encode())))
-    diagonal = np.linalg.norm(V.max(0) - V.min(0))
-
-    def error(heads):
-        return np.mean([np.linalg.norm(np.subtract(heads[t["name"]], t["head"])) for t, w in zip(truth, weighted) if w])
-
-    before = error({b["name"]: b["head"] for b in start})
+    V, T, truth, weighted, start, diagonal = self_case(DATA / f"{name}.obj", DATA / f"{name}.json", name)
+    before = head_error({b["name"]: b["head"] for b in start}, truth, weighted)
     fit = graphcvt.fit_bones(V, T, start, model="centring", pose_weight=1.0, threads=1)  # it stands as the mesh does
-    after = error({n: head for n, (head, tail) in fit["bones"].items()})
+    after = head_error({n: head for n, (head, tail) in fit["bones"].items()}, truth, weighted)
     print(f"{name}: J {100 * before / diagonal:.2f}% -> {100 * after / diagonal:.2f}% of the diagonal")
     assert after < before
     assert not fit["cancelled"] and fit["iterations"] > 0
@@ -48,13 +54,7 @@ def test_mirror_makes_the_fitted_rig_symmetric_and_closer_to_the_artists(charact
     """The bundled human is its own mirror image across x = 0, and so is its artist's rig: the mirrored fit pairs
     Arm.L with Arm.R by name and puts the spine on the plane, and lands nearer the artist's joints than the fit as it
     comes (docs/accuracy.md, "Mirror")."""
-    mesh, rig = character
-    V, T = graphcvt.read_mesh(str(mesh))
-    truth, weighted = cases.artist_bones(rig)
-    start = [dict(b) for b in truth]
-    cases.hang_floating_bones(start)
-    cases.perturbed(start, V, np.random.default_rng(zlib.crc32(b"Male_Casual")))
-    diagonal = np.linalg.norm(V.max(0) - V.min(0))
+    V, T, truth, weighted, start, diagonal = self_case(*character, "Male_Casual")
     fits = {mirror: graphcvt.fit_bones(V, T, [dict(b) for b in start], model="centring", pose_weight=1.0, align=True,
                                        threads=1, mirror=mirror) for mirror in (False, True)}
     assert fits[True]["mirror_axis"] == 0 and fits[False]["mirror_axis"] == -1
@@ -75,7 +75,23 @@ def test_mirror_makes_the_fitted_rig_symmetric_and_closer_to_the_artists(charact
     loose = fits[False]["bones"]
     assert max(abs(loose[n][0][0] + loose[n[:-2] + ".R"][0][0]) for n in fitted if n.endswith(".L")) > 1e-3 * diagonal
 
-    def error(placed):
-        return np.mean([np.linalg.norm(np.subtract(placed[t["name"]][0], t["head"])) for t, w in zip(truth, weighted) if w])
+    assert head_error({n: h for n, (h, _) in bones.items()}, truth, weighted) < \
+        head_error({n: h for n, (h, _) in loose.items()}, truth, weighted)
 
-    assert error(bones) < error(loose)
+
+@pytest.mark.parametrize("name", ["Animal_Pack_Vol.2_-_Jul_2017__Cat", "Monster_Pack_Animated_-_Aug_2018__Slime"])
+def test_cells_cut_across_the_bones_keep_a_creatures_rig_in_its_limbs(name):
+    """Cell Reach 0.03 (cells cut across each bone to 3% of D): the cat's legs stay in its legs, and the slime's body
+    chain stands in its blob, where whole cells draw them into the bulk (docs/accuracy.md, "Cell Reach")."""
+    if not (DATA / f"{name}.obj").exists():
+        pytest.skip("shared character data not found")
+    V, T, truth, weighted, start, diagonal = self_case(DATA / f"{name}.obj", DATA / f"{name}.json", name)
+
+    def error(reach):
+        fit = graphcvt.fit_bones(V, T, [dict(b) for b in start], model="centring", pose_weight=1.0, align=True,
+                                 threads=1, cell_reach=reach)
+        return head_error({n: h for n, (h, _) in fit["bones"].items()}, truth, weighted) / diagonal
+
+    whole, cut = error(0.0), error(0.03)
+    print(f"{name}: J {100 * whole:.2f}% with whole cells, {100 * cut:.2f}% with cells cut to 3% of D")
+    assert cut < 0.75 * whole

@@ -19,6 +19,16 @@ ClipMethod clip_method_from_name(const std::string& name);
 
 // One CellMoments per point of P. Coincident points share their cell equally.
 // @param[in] threads  0 = all cores; the result has the same bits for any thread count
-std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads = 0);
+// Optional cuts of the cells: point k's cell is also cut to within reach[k] of P_k across axes_k (the square prism
+// of half-side reach[k] about the line through P_k along the unit vector axes_k), or along every axis (the cube
+// about P_k) when `axes` is empty. reach[k] <= 0 (or no reach at all): no cut.
+struct CellCuts {
+  std::vector<double> reach;
+  Points axes;
+};
+
+// @param[in] cuts     empty (the default), or one reach (and axis) per point of P
+std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads = 0,
+                                       const CellCuts& cuts = {});
 
 }  // namespace graphcvt

@@ -58,6 +58,10 @@ struct FitOptions {
   double pose_weight = 0;             // centring: nu, weight of the template's pose up to one similarity; 0 lets
                                       // limbs turn (a template in another pose), 1 holds a rig that already
                                       // stands as the character does
+  double cell_reach = 0;              // centring: > 0 cuts each sample's cell, across its bone, to within this of
+                                      // the bone (a fraction of the bbox diagonal): a limb is centred in itself, not
+                                      // drawn into the bulk beyond its root, and a thicker part does not pull; for a
+                                      // rig that already stands about right (docs/accuracy.md). 0: whole cells
   double damping = 1e-3;              // centring: eps, weight of staying where the last iteration ended
   double move_tolerance = 1e-3;       // centring: stop when no joint moves farther (normalised units)
   int local_iterations = 30;          // centring: rotation/scale and joint updates per evaluation of the cells

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Pictures of docs/accuracy.md ("Pictures"): the self case of tools/accuracy_self_cases.py (the artist's rig, hung,
 scaled 0.85 and every bone end moved by 2% of the bbox diagonal D, seeded by the name) fitted back by the centring fit
-with Keep Pose 1 and Align First, for a human, a quadruped and a bird (fits_good.png) and for three characters that
+with Keep Pose 1, Align First, Mirror and Cell Reach 0.03, for a human, a quadruped and a bird (fits_good.png) and for three characters that
 still go wrong (fits_bad.png). Per character a front (x, z) and a side (y, z) view: the mesh's vertices coloured by
 the fitted segmentation, the artist's weight-carrying bones in black, the start in blue, the fit in red. The titles
 (and the output) give J (the weight-carrying bones' heads' mean distance to the artist's, in % of D) before and after
@@ -29,8 +29,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 PICTURES = {"fits_good.png": ("Animated_Men_Characters_-_Feb_2019__Male_Casual",
                               "Farm_Animals_Animated__-_Jun_2018__Horse", "Animals_Pack_-_Oct_2016__Chick"),
-            "fits_bad.png": ("Monster_Pack_Animated_-_Aug_2018__Slime",
-                             "Dinosaur_Animated_Pack_-_Dec_2018__Stegosaurus", "Fish_Pack_Animated_-_Apr_2018__Fish3")}
+            "fits_bad.png": ("Dinosaur_Animated_Pack_-_Dec_2018__Stegosaurus",
+                             "Farm_Animals_Animated__-_Jun_2018__Llama", "Fish_Pack_Animated_-_Apr_2018__Fish2")}
 RIGS = (("artist's", "black", 1.6), ("start", "tab:blue", 0.8), ("fitted", "tab:red", 1.6))
 
 
@@ -41,7 +41,7 @@ def draw_character(axes, data, name):
     start = [dict(b) for b in truth]
     hang_floating_bones(start)
     perturbed(start, V, np.random.default_rng(zlib.crc32(name.encode())))
-    r = graphcvt.fit_bones(V, T, start, model="centring", pose_weight=1.0, align=True, threads=1)
+    r = graphcvt.fit_bones(V, T, start, model="centring", pose_weight=1.0, align=True, cell_reach=0.03, threads=1)
     weighted = [b["name"] for b in truth if b["fit"]]
     rigs = [{b["name"]: (b["head"], b["tail"]) for b in bones} for bones in (truth, start)] + [r["bones"]]
     diagonal = np.linalg.norm(V.max(0) - V.min(0))

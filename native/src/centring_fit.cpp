@@ -137,7 +137,14 @@ void move_joints_inside(const Domain& domain, const Segments& E, const Samples& 
     if (!inside(to)) continue;
     double out = 0, in = 1;  // the path from -> to is outside at `out` and inside at `in`
     for (int step = 0; step < 30; ++step) (inside(from + 0.5 * (out + in) * (to - from)) ? in : out) = 0.5 * (out + in);
-    X.row(j) = (from + std::min(1.0, in + 0.02) * (to - from)).transpose();
+    // Never all the way to the centroid, which both ends of a bone may share, and never onto a neighbour: a bone
+    // must keep its length.
+    const Vec3 moved = from + std::min(0.98, in + 0.02) * (to - from);
+    bool onto_neighbour = false;
+    for (Eigen::Index e = 0; e < E.rows(); ++e)
+      if (E(e, 0) == j || E(e, 1) == j)
+        onto_neighbour = onto_neighbour || (X.row(E(e, 0) == j ? E(e, 1) : E(e, 0)).transpose() - moved).norm() < 1e-3;
+    if (!onto_neighbour) X.row(j) = moved.transpose();
   }
 }
 

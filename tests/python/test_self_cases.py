@@ -95,3 +95,16 @@ def test_cells_cut_across_the_bones_keep_a_creatures_rig_in_its_limbs(name):
     whole, cut = error(0.0), error(0.03)
     print(f"{name}: J {100 * whole:.2f}% with whole cells, {100 * cut:.2f}% with cells cut to 3% of D")
     assert cut < 0.75 * whole
+
+
+def test_both_ends_of_a_bone_moved_inside_never_meet():
+    """Both ends of the Zombie's bone 22 ended outside the mesh with the same nearest cell, and were moved onto its
+    centroid: a bone of zero length, refused by the segmentation after the fit (Keep Pose 3, Cell Reach 0.03)."""
+    name = "Zombie_Animated_-_Jan_2018__ZombieSmooth"
+    if not (DATA / f"{name}.obj").exists():
+        pytest.skip("shared character data not found")
+    V, T, truth, weighted, start, diagonal = self_case(DATA / f"{name}.obj", DATA / f"{name}.json", name)
+    fit = graphcvt.fit_bones(V, T, start, model="centring", pose_weight=3.0, align=True, cell_reach=0.03, threads=1)
+    lengths = np.linalg.norm(np.diff(fit["joints"][fit["segments"]], axis=1)[:, 0], axis=1)
+    bones = ~np.asarray(fit["segment_is_link"])
+    assert lengths[bones].min() > 1e-4 * diagonal

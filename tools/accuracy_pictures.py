@@ -29,7 +29,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 PICTURES = {"fits_good.png": ("Animated_Men_Characters_-_Feb_2019__Male_Casual",
                               "Farm_Animals_Animated__-_Jun_2018__Horse", "Animals_Pack_-_Oct_2016__Chick"),
-            "fits_bad.png": ("Dinosaur_Animated_Pack_-_Dec_2018__Stegosaurus",
+            "fits_bad.png": ("Farm_Animals_Animated__-_Jun_2018__Pug",
                              "Farm_Animals_Animated__-_Jun_2018__Llama", "Fish_Pack_Animated_-_Apr_2018__Fish2")}
 RIGS = (("artist's", "black", 1.6), ("start", "tab:blue", 0.8), ("fitted", "tab:red", 1.6))
 
@@ -37,12 +37,12 @@ RIGS = (("artist's", "black", 1.6), ("start", "tab:blue", 0.8), ("fitted", "tab:
 def draw_character(axes, data, name):
     """The self case of `name` fitted, drawn into two axes (front, side); returns (short name, J start, J fit, S)."""
     V, T = graphcvt.read_mesh(str(data / f"{name}.obj"))
-    truth, _ = artist_bones(data / f"{name}.json")
+    truth, carries_weight = artist_bones(data / f"{name}.json")
     start = [dict(b) for b in truth]
     hang_floating_bones(start)
     perturbed(start, V, np.random.default_rng(zlib.crc32(name.encode())))
     r = graphcvt.fit_bones(V, T, start, model="centring", pose_weight=1.0, align=True, cell_reach=0.03, threads=1)
-    weighted = [b["name"] for b in truth if b["fit"]]
+    weighted = [b["name"] for b, w in zip(truth, carries_weight) if w]  # scored as accuracy_self_cases.py does
     rigs = [{b["name"]: (b["head"], b["tail"]) for b in bones} for bones in (truth, start)] + [r["bones"]]
     diagonal = np.linalg.norm(V.max(0) - V.min(0))
 

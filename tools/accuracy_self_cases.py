@@ -9,7 +9,7 @@ the fitted skeleton, the starting one and the artist's own (the segmentation as 
     /usr/bin/python3 tools/accuracy_self_cases.py [--cross] [--model paper|centring] [--pose-weight W]
                                                   [--align] [--no-mirror] [--cell-reach R] [--gamma G] [--keep-shape] [--data DIR] [NAME ...]
 
-Bones whose skin weights sum to zero are not fitted (they follow their fitted ancestor); a fitted bone with no
+Bones whose skin weights sum to less than one vertex's worth (--fit-weight) are not fitted (they follow their fitted ancestor); a fitted bone with no
 fitted ancestor is hung from the nearest end of an already placed fitted bone. Needs build/python."""
 import argparse
 import json
@@ -24,7 +24,15 @@ sys.path.insert(0, str(REPO / "build" / "python"))
 import graphcvt  # noqa: E402
 
 
-def artist_bones(path):
+# A bone takes part in the fit when its skin weights add up to at least one vertex's worth. Less is a helper the
+# artist left weighted by a trace: the Stegosaurus's floor root (0.48 over 1,145 vertices) stands between the legs,
+# outside the body, and fitting it drew the whole rig up into the belly (J 3.63% -> 9.00%; 1.80% without it).
+FIT_WEIGHT = 1.0
+
+
+def artist_bones(path, fit_weight=FIT_WEIGHT):
+    """The artist's bones as fit_bones takes them (fit: the skin weights add up to fit_weight or more, and to more
+    than 0), and which carry weight (more than 0: the bones J is scored on)."""
     d = json.loads(path.read_text())
     joints = d["joints"]
     weight = np.zeros(len(joints))
@@ -32,7 +40,8 @@ def artist_bones(path):
         for j, w in vertex:
             weight[j] += w
     bones = [dict(name=j["name"], parent=None if j["parent"] is None else joints[j["parent"]]["name"],
-                  head=j["head"], tail=j["tail"], connected=j["use_connect"], deform=j["use_deform"], fit=bool(w > 0))
+                  head=j["head"], tail=j["tail"], connected=j["use_connect"], deform=j["use_deform"],
+                  fit=bool(w > 0 and w >= fit_weight))
              for j, w in zip(joints, weight)]
     return bones, weight > 0
 
@@ -107,7 +116,7 @@ def cases(args, names):
     if not args.cross:
         for name in names:
             V, _ = graphcvt.read_mesh(str(args.data / f"{name}.obj"))
-            start = [dict(b) for b in artist_bones(args.data / f"{name}.json")[0]]
+            start = [dict(b) for b in artist_bones(args.data / f"{name}.json", args.fit_weight)[0]]
             hang_floating_bones(start)
             perturbed(start, V, np.random.default_rng(zlib.crc32(name.encode())))  # seeded per character
             yield name, name, start
@@ -120,7 +129,7 @@ def cases(args, names):
             if len(group) < 2:
                 continue
             source = group[(k + 1) % len(group)]
-            start = [dict(b) for b in artist_bones(args.data / f"{source}.json")[0]]  # fit: the source's weighted
+            start = [dict(b) for b in artist_bones(args.data / f"{source}.json", args.fit_weight)[0]]  # the source's
             hang_floating_bones(start)
             bbox_mapped(start, graphcvt.read_mesh(str(args.data / f"{source}.obj"))[0],
                         graphcvt.read_mesh(str(args.data / f"{name}.obj"))[0])
@@ -141,6 +150,8 @@ def main():
     parser.add_argument("--cell-reach", type=float, help="centring: cut cells to this far across their bone (fraction "
                         "of D; 0: whole cells; default: the module's)")
     parser.add_argument("--no-mirror", action="store_true", help="leave the fit as it is where the mesh is symmetric")
+    parser.add_argument("--fit-weight", type=float, default=FIT_WEIGHT,
+                        help="fit the bones whose skin weights add up to this or more (0: every weighted bone)")
     parser.add_argument("--max-iterations", type=int, default=200)
     parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
     parser.add_argument("names", nargs="*")

@@ -22,10 +22,10 @@ CHARACTERS = ["Animated_Men_Characters_-_Feb_2019__Male_Casual", "Farm_Animals_A
               "Goblin_Animated__Patreon_Exclusive___Goblin", "Fish_Pack_Animated_-_Apr_2018__Shark"]
 
 
-def self_case(mesh, rig, seed_name):
+def self_case(mesh, rig, seed_name, fit_weight=cases.FIT_WEIGHT):
     """The mesh, the artist's bones and which carry weight, the scaled and jittered start, and the diagonal."""
     V, T = graphcvt.read_mesh(str(mesh))
-    truth, weighted = cases.artist_bones(rig)
+    truth, weighted = cases.artist_bones(rig, fit_weight)
     start = [dict(b) for b in truth]
     cases.hang_floating_bones(start)
     cases.perturbed(start, V, np.random.default_rng(zlib.crc32(seed_name.encode())))
@@ -108,3 +108,23 @@ def test_both_ends_of_a_bone_moved_inside_never_meet():
     lengths = np.linalg.norm(np.diff(fit["joints"][fit["segments"]], axis=1)[:, 0], axis=1)
     bones = ~np.asarray(fit["segment_is_link"])
     assert lengths[bones].min() > 1e-4 * diagonal
+
+
+def test_a_floor_root_weighted_by_a_trace_is_left_out():
+    """The Stegosaurus's floor root carries 0.48 of one vertex's weight and stands between the legs, outside the body.
+    Fitted, it draws the whole rig up into the belly, farther from the artist's joints than the start; left out (the
+    benchmark fits the bones with at least one vertex's worth of weight), the rig comes back closer."""
+    name = "Dinosaur_Animated_Pack_-_Dec_2018__Stegosaurus"
+    if not (DATA / f"{name}.obj").exists():
+        pytest.skip("shared character data not found")
+    errors = {}
+    for fit_weight in (0.0, cases.FIT_WEIGHT):
+        V, T, truth, weighted, start, diagonal = self_case(DATA / f"{name}.obj", DATA / f"{name}.json", name,
+                                                           fit_weight)
+        assert next(b["fit"] for b in start if b["name"] == "root") == (fit_weight == 0)
+        fit = graphcvt.fit_bones(V, T, start, model="centring", pose_weight=1.0, align=True, cell_reach=0.03,
+                                 threads=1)
+        before = head_error({b["name"]: b["head"] for b in start}, truth, weighted) / diagonal
+        errors[fit_weight] = head_error({n: h for n, (h, _) in fit["bones"].items()}, truth, weighted) / diagonal
+        print(f"fit weight {fit_weight}: J {100 * before:.2f}% -> {100 * errors[fit_weight]:.2f}%")
+    assert errors[cases.FIT_WEIGHT] < before < errors[0.0]

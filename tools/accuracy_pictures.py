@@ -29,8 +29,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 PICTURES = {"fits_good.png": ("Animated_Men_Characters_-_Feb_2019__Male_Casual",
                               "Farm_Animals_Animated__-_Jun_2018__Horse", "Animals_Pack_-_Oct_2016__Chick"),
-            "fits_bad.png": ("Farm_Animals_Animated__-_Jun_2018__Pug",
-                             "Farm_Animals_Animated__-_Jun_2018__Llama", "Fish_Pack_Animated_-_Apr_2018__Fish2")}
+            "fits_bad.png": ("Fish_Pack_Animated_-_Apr_2018__Fish2", "Animals_Pack_-_Oct_2016__Fish",
+                             "Monster_Pack_Animated_-_Aug_2018__Slime")}
 RIGS = (("artist's", "black", 1.6), ("start", "tab:blue", 0.8), ("fitted", "tab:red", 1.6))
 
 

@@ -167,6 +167,11 @@ SamplePull sample_pull(const Domain& domain, const Points& X, const Segments& E,
   const bool terminal = (lambda == 1.0 && neighbours[i].size() == 1) || (lambda == 0.0 && neighbours[j].size() == 1);
   // A sample outside the mesh is drawn all the way to its centroid, which is inside: bones end in the body.
   const bool outside = domain.tree && domain.tree->winding_number(domain.corners, P.row(k).transpose()) == 0;
+  // A link is no bone: it ties a child to the ancestor it is not glued to (fit_bones). Inside the mesh its samples
+  // are centred as a bone's are and hold the child's part in place; outside, the link crosses empty space where
+  // the rig does (the Zebra's Body bone starts below the belly and is tied to the legs from there), and drawing it
+  // in would lift the whole rig. So a link's samples outside the mesh pull nowhere.
+  if (outside && !options.labelling.empty() && !options.labelling[samples.edge[k]]) return pull;
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   pull.projection = terminal || outside ? I : Eigen::Matrix3d(I - (1 - options.axial_weight) * u * u.transpose());
   // Every sample with a cell counts the same (each stands for h of bone), so that thin limbs have as much say per

@@ -126,6 +126,32 @@ TEST(centring_fit, a_turned_l_template_lands_in_the_arms_of_the_l_solid) {
   for (Eigen::Index j = 0; j < 3; ++j) EXPECT_NEAR(fit.joints(j, 2), 0.5, 0.02) << "joint " << j;
 }
 
+// A bone in a lower bar, tied by a link from its end to the far end of a bone in an upper bar: the link runs
+// below the upper bar, outside the mesh, and its samples' cells take the upper bar's underside. A link's samples
+// outside the mesh pull nowhere, and the bones stay near their bars' axes; fitted as a bone, the link would draw
+// both in towards the upper bar.
+TEST(centring_fit, a_link_across_empty_space_leaves_the_bones_where_they_are) {
+  const Mesh bars = merged(box(Vec3(-2, -0.3, -0.3), Vec3(0, 0.3, 0.3)), box(Vec3(-1, 0.7, -0.3), Vec3(2, 1.3, 0.3)));
+  Points X(4, 3);
+  X << -1.9, 0, 0, -0.1, 0, 0, 1.9, 1, 0, -0.9, 1, 0;
+  Segments E(3, 2);
+  E << 0, 1, 1, 2, 2, 3;
+  const double axis_y[] = {0, 0, 1, 1};
+  FitOptions options = centring();
+  options.pose_weight = 1;
+  for (const bool link : {true, false}) {
+    options.labelling = {true, !link, true};
+    const FitResult fit = fit_graph(bars.V, bars.T, X, E, options);
+    double off_axis = 0;
+    for (Eigen::Index j = 0; j < 4; ++j)
+      off_axis = std::max(off_axis, std::hypot(fit.joints(j, 1) - axis_y[j], fit.joints(j, 2)));
+    if (link)  // the upper bar's underside shifts its bone a little (0.025)
+      EXPECT_LT(off_axis, 0.05) << fit.joints;
+    else  // drawn in, the link tilts both bones (0.29)
+      EXPECT_GT(off_axis, 0.15) << fit.joints;
+  }
+}
+
 // The corner of this bent template starts outside the L solid, in its missing quarter; the fit ends with every
 // joint inside.
 TEST(centring_fit, joints_end_inside_the_mesh) {

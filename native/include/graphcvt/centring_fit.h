@@ -8,7 +8,8 @@
 // the current joints X', the new joints minimise the quadratic
 //   C(X) = sum_k m_k / |Omega| |P_k (p_k(X) - c_k)|^2 + mu S(X) + eps sum_i |x_i - x'_i|^2,
 // P_k = I - (1 - beta) u u^T for the unit direction u of sample k's segment (P_k = I for a sample on a terminal
-// joint, which thus reaches into the end of its limb), mu = shape_weight, beta = axial_weight, eps = damping.
+// joint, which thus reaches into the end of its limb), mu = shape_weight, beta = axial_weight, eps = damping. A
+// link's samples outside the mesh (not in FitOptions::labelling) pull nowhere.
 #pragma once
 
 #include <functional>

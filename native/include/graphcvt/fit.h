@@ -67,8 +67,9 @@ struct FitOptions {
   int local_iterations = 30;          // centring: rotation/scale and joint updates per evaluation of the cells
   ClipMethod method = ClipMethod::fast;
   Segmentation segmentation = Segmentation::automatic;
-  std::vector<bool> labelling;  // heat: the segments that may label vertices (empty: all); fit_bones leaves out
-                                // links, whose vertices belong to the bones around them
+  std::vector<bool> labelling;  // the segments that are bones (empty: all); fit_bones leaves out links. Heat labels
+                                // vertices with bones only (a link's vertices belong to the bones around it), and
+                                // the centring fit does not pull a link's samples outside the mesh
   int threads = 0;              // 0 = all cores
   // Called after each L-BFGS iteration with (round, iteration, F in caller units); returning false cancels.
   std::function<bool(int, int, double)> progress;

@@ -7,7 +7,9 @@ before and after; J5 = share of them within 5% of D; S = share of vertices whose
 the fitted skeleton, the starting one and the artist's own (the segmentation as the fit returns it, unmoved).
 
     /usr/bin/python3 tools/accuracy_self_cases.py [--cross] [--model paper|centring] [--pose-weight W]
-                                                  [--align] [--no-mirror] [--cell-reach R] [--gamma G] [--keep-shape] [--data DIR] [NAME ...]
+                                                  [--align] [--no-mirror] [--cell-reach R] [--fit-weight W]
+                                                  [--h-fraction H] [--max-rounds N] [--gamma G] [--keep-shape]
+                                                  [--data DIR] [NAME ...]
 
 Bones whose skin weights sum to less than one vertex's worth (--fit-weight) are not fitted (they follow their fitted ancestor); a fitted bone with no
 fitted ancestor is hung from the nearest end of an already placed fitted bone. Needs build/python."""
@@ -153,6 +155,8 @@ def main():
     parser.add_argument("--fit-weight", type=float, default=FIT_WEIGHT,
                         help="fit the bones whose skin weights add up to this or more (0: every weighted bone)")
     parser.add_argument("--max-iterations", type=int, default=200)
+    parser.add_argument("--h-fraction", type=float, default=0.02, help="sampling interval h, a fraction of the diagonal")
+    parser.add_argument("--max-rounds", type=int, default=8, help="re-sampling rounds (section 4.1)")
     parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
     parser.add_argument("names", nargs="*")
     args = parser.parse_args()
@@ -173,6 +177,7 @@ def main():
             r = graphcvt.fit_bones(V, T, start, gamma=args.gamma, keep_rest_shape=args.keep_shape, threads=1,
                                    model=args.model, shape_weight=args.shape_weight, axial_weight=args.axial_weight,
                                    pose_weight=args.pose_weight, max_iterations=args.max_iterations,
+                                   h_fraction=args.h_fraction, max_rounds=args.max_rounds,
                                    align=args.align, mirror=not args.no_mirror,
                                    **({} if args.cell_reach is None else dict(cell_reach=args.cell_reach)))
         except (ValueError, RuntimeError) as error:

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Pictures of docs/accuracy.md ("Pictures"): the self case of tools/accuracy_self_cases.py (the artist's rig, hung,
 scaled 0.85 and every bone end moved by 2% of the bbox diagonal D, seeded by the name) fitted back by the centring fit
-with Keep Pose 1, Align First, Mirror and Cell Reach 0.03, for a human, a quadruped and a bird (fits_good.png) and for three characters that
-still go wrong (fits_bad.png). Per character a front (x, z) and a side (y, z) view: the mesh's vertices coloured by
+with Keep Pose 1, Align First, Mirror and Cell Reach 0.03 (helper bones left out), for a human, a quadruped and a
+bird (fits_good.png) and for three characters that still go wrong (fits_bad.png). Per character a front (x, z) and a side (y, z) view: the mesh's vertices coloured by
 the fitted segmentation, the artist's weight-carrying bones in black, the start in blue, the fit in red. The titles
 (and the output) give J (the weight-carrying bones' heads' mean distance to the artist's, in % of D) before and after
 and S (share of the vertices whose fitted bone is the artist's heaviest).
@@ -29,8 +29,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 PICTURES = {"fits_good.png": ("Animated_Men_Characters_-_Feb_2019__Male_Casual",
                               "Farm_Animals_Animated__-_Jun_2018__Horse", "Animals_Pack_-_Oct_2016__Chick"),
-            "fits_bad.png": ("Fish_Pack_Animated_-_Apr_2018__Fish2", "Animals_Pack_-_Oct_2016__Fish",
-                             "Monster_Pack_Animated_-_Aug_2018__Slime")}
+            "fits_bad.png": ("Animals_Pack_-_Oct_2016__Fish", "Fish_Pack_Animated_-_Apr_2018__Fish2",
+                             "Animal_Pack_Vol.2_-_Jul_2017__Piranha")}
 RIGS = (("artist's", "black", 1.6), ("start", "tab:blue", 0.8), ("fitted", "tab:red", 1.6))
 
 

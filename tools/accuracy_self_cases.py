@@ -11,8 +11,8 @@ the fitted skeleton, the starting one and the artist's own (the segmentation as 
                                                   [--h-fraction H] [--max-rounds N] [--gamma G] [--keep-shape]
                                                   [--data DIR] [NAME ...]
 
-Bones whose skin weights sum to less than one vertex's worth (--fit-weight) are not fitted (they follow their fitted ancestor); a fitted bone with no
-fitted ancestor is hung from the nearest end of an already placed fitted bone. Needs build/python."""
+Bones whose skin weights sum to less than one vertex's worth (--fit-weight) are not fitted (they follow their fitted
+ancestor); a fitted bone with no fitted ancestor is hung from the nearest end of an already placed fitted bone. Needs build/python."""
 import argparse
 import json
 import pathlib
@@ -155,7 +155,7 @@ def main():
     parser.add_argument("--fit-weight", type=float, default=FIT_WEIGHT,
                         help="fit the bones whose skin weights add up to this or more (0: every weighted bone)")
     parser.add_argument("--max-iterations", type=int, default=200)
-    parser.add_argument("--h-fraction", type=float, default=0.02, help="sampling interval h, a fraction of the diagonal")
+    parser.add_argument("--h-fraction", type=float, default=0.02, help="sampling interval, a fraction of the diagonal")
     parser.add_argument("--max-rounds", type=int, default=8, help="re-sampling rounds (section 4.1)")
     parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
     parser.add_argument("names", nargs="*")

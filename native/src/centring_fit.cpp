@@ -148,8 +148,8 @@ void move_joints_inside(const Domain& domain, const Segments& E, const Samples& 
   }
 }
 
-// What sample k asks of its bone (centring_fit.h): P_k, the weight and the centroid c_k; weight 0 for a sample
-// whose cell misses the mesh, which pulls nowhere.
+// What sample k asks of its bone (centring_fit.h): P_k, the weight and the target c_k; weight 0 for a sample
+// whose cell misses the mesh, which pulls nowhere. h is the sampling interval.
 struct SamplePull {
   Eigen::Matrix3d projection;
   double weight = 0;
@@ -158,7 +158,7 @@ struct SamplePull {
 
 SamplePull sample_pull(const Domain& domain, const Points& X, const Segments& E, const Samples& samples,
                        const std::vector<std::vector<int>>& neighbours, const Points& P, const CellMoments& cell,
-                       std::size_t k, const FitOptions& options) {
+                       std::size_t k, double h, const FitOptions& options) {
   SamplePull pull;
   if (!(cell.mass > 0)) return pull;
   const int i = E(samples.edge[k], 0), j = E(samples.edge[k], 1);
@@ -178,6 +178,11 @@ SamplePull sample_pull(const Domain& domain, const Points& X, const Segments& E,
   // length as the bulk of the body.
   pull.weight = (outside ? options.outside_weight : 1.0) / static_cast<double>(samples.size());
   pull.centroid = cell.centroid_or(P.row(k).transpose());
+  // A terminal sample's cell reaches back along its bone only to the middle between it and the sample before, h/2;
+  // so its centroid is the sample itself when the mesh goes on h/2 beyond it, and the limb would end h/2 short of
+  // its end (along an even cross-section ending at L: t = (t - h/2 + L) / 2 gives t = L - h/2). The target moved
+  // h/4 outwards along the bone puts that fixed point at the end: t = (t - h/2 + L) / 2 + h/4 gives t = L.
+  if (terminal) pull.centroid += (h / 4) * (lambda == 1.0 ? Vec3(-u) : u);
   return pull;
 }
 
@@ -207,7 +212,7 @@ Points aligned_as_a_whole(const Domain& domain, const Points& start, const Segme
     Parameters b = options.damping * theta;
     double value = 0;
     for (std::size_t k = 0; k < samples.size(); ++k) {
-      const SamplePull pull = sample_pull(domain, X, E, samples, neighbours, P, cells[k], k, options);
+      const SamplePull pull = sample_pull(domain, X, E, samples, neighbours, P, cells[k], k, h, options);
       if (pull.weight == 0) continue;
       Eigen::Matrix<double, 3, 4> J;  // p_k = o + J theta
       J << Y_samples.row(k).transpose(), Eigen::Matrix3d::Identity();
@@ -273,7 +278,7 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
       NormalEquations system(X, is_fixed);
       double value = 0;
       for (std::size_t k = 0; k < samples.size(); ++k) {
-        const SamplePull pull = sample_pull(domain, X, E, samples, neighbours, P, cells[k], k, options);
+        const SamplePull pull = sample_pull(domain, X, E, samples, neighbours, P, cells[k], k, h, options);
         if (pull.weight == 0) continue;
         const int i = E(samples.edge[k], 0), j = E(samples.edge[k], 1);
         const double lambda = samples.lambda[k];

@@ -85,6 +85,21 @@ TEST(centring_fit, chain_in_an_elongated_box_is_centred_and_keeps_its_proportion
   EXPECT_LT(fit.gradient_norm_history.back(), fit.gradient_norm_history.front());  // the moves shrink
 }
 
+// A terminal sample's cell reaches back h/2 along its bone, and its target is moved h/4 outwards: along a box of even
+// cross-section the chain's ends come to the box's ends, not h/2 short of them.
+TEST(centring_fit, a_chain_reaches_the_ends_of_a_box) {
+  const Mesh mesh = box(Vec3(-2, -0.3, -0.3), Vec3(2, 0.3, 0.3));
+  Points X(3, 3);
+  X << -1.5, 0, 0, 0, 0, 0, 1.5, 0, 0;
+  FitOptions options = centring();
+  options.move_tolerance = 1e-5;
+  const FitResult fit = fit_graph(mesh.V, mesh.T, X, chain(3), options);
+  const double h = options.h_fraction * (Vec3(2, 0.3, 0.3) - Vec3(-2, -0.3, -0.3)).norm();
+  EXPECT_NEAR(fit.joints(0, 0), -2, h / 8) << fit.joints;  // without the h/4: 1.953, h/2 short
+  EXPECT_NEAR(fit.joints(2, 0), 2, h / 8) << fit.joints;
+  EXPECT_NEAR(fit.joints(1, 0), 0, 1e-6);
+}
+
 // Cells cut across their bone (cell_reach, in units of the diagonal 4.1): a box thinner than the reach centres the
 // chain as whole cells do; in a box thicker than the reach on both sides of the bone, nothing pulls it across and it
 // stays off the axis; and samples outside the mesh keep their whole cells, which draw a graph far off back in.
@@ -147,8 +162,8 @@ TEST(centring_fit, a_link_across_empty_space_leaves_the_bones_where_they_are) {
       off_axis = std::max(off_axis, std::hypot(fit.joints(j, 1) - axis_y[j], fit.joints(j, 2)));
     if (link)  // the upper bar's underside shifts its bone a little (0.025)
       EXPECT_LT(off_axis, 0.05) << fit.joints;
-    else  // drawn in, the link tilts both bones (0.29)
-      EXPECT_GT(off_axis, 0.15) << fit.joints;
+    else  // drawn in, the link tilts both bones (0.11)
+      EXPECT_GT(off_axis, 0.08) << fit.joints;
   }
 }
 

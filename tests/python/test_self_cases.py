@@ -112,8 +112,9 @@ def test_both_ends_of_a_bone_moved_inside_never_meet():
 
 def test_a_floor_root_weighted_by_a_trace_is_left_out():
     """The Stegosaurus's floor root carries 0.48 of one vertex's weight and stands between the legs, outside the body.
-    Fitted, it draws the whole rig up into the belly, farther from the artist's joints than the start; left out (the
-    benchmark fits the bones with at least one vertex's worth of weight), the rig comes back closer."""
+    Fitted, it draws the rig up towards the belly (9.00% of D before the terminal samples' targets moved h/4 out,
+    docs/math.md; 2.59% now); left out (the benchmark fits the bones with at least one vertex's worth of weight), the
+    rig comes back closer still (1.78%)."""
     name = "Dinosaur_Animated_Pack_-_Dec_2018__Stegosaurus"
     if not (DATA / f"{name}.obj").exists():
         pytest.skip("shared character data not found")
@@ -127,4 +128,4 @@ def test_a_floor_root_weighted_by_a_trace_is_left_out():
         before = head_error({b["name"]: b["head"] for b in start}, truth, weighted) / diagonal
         errors[fit_weight] = head_error({n: h for n, (h, _) in fit["bones"].items()}, truth, weighted) / diagonal
         print(f"fit weight {fit_weight}: J {100 * before:.2f}% -> {100 * errors[fit_weight]:.2f}%")
-    assert errors[cases.FIT_WEIGHT] < before < errors[0.0]
+    assert errors[cases.FIT_WEIGHT] < 0.8 * errors[0.0] and errors[0.0] < before

@@ -43,7 +43,8 @@ def parse_arguments(argv):
     parser.add_argument("--pose-weight", type=float, default=0.0,
                         help="centring: how firmly the rig keeps its pose as a whole (default 0: limbs may turn)")
     parser.add_argument("--align", action="store_true",
-                        help="first move the rig as a whole into the meshes (one that starts far off)")
+                        help="first move the rig as a whole into the meshes (one that starts far off; one that "
+                             "faces across them is turned a quarter about Z first)")
     parser.add_argument("--cell-reach", type=float, default=0.0,
                         help="centring: cut each bone's cells to this far across it, a fraction of the size "
                              "(default 0: whole cells; 0.03 for a rig that already stands about right)")

@@ -19,6 +19,7 @@ add_library(graphcvt SHARED
   src/centring_fit.cpp
   src/surface_distance.cpp
   src/mirror_symmetry.cpp
+  src/facing.cpp
   src/fit.cpp
   src/vertex_labels.cpp
   src/surface_heat.cpp

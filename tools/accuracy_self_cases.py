@@ -9,6 +9,7 @@ the fitted skeleton, the starting one and the artist's own (the segmentation as 
     /usr/bin/python3 tools/accuracy_self_cases.py [--cross] [--model paper|centring] [--pose-weight W]
                                                   [--align] [--no-mirror] [--cell-reach R] [--fit-weight W]
                                                   [--h-fraction H] [--max-rounds N] [--gamma G] [--keep-shape]
+                                                  [--turn DEGREES]
                                                   [--data DIR] [NAME ...]
 
 Bones whose skin weights sum to less than one vertex's worth (--fit-weight) are not fitted (they follow their fitted
@@ -94,6 +95,17 @@ def bbox_mapped(bones, source_V, target_V):
             b[end] = list(to_lo + (np.array(b[end]) - lo) * scale)
 
 
+def turned(bones, degrees):
+    """Every bone end turned about the vertical (z) through the fitted bones' bbox centre (--turn)."""
+    ends = np.array([b[end] for b in bones if b["fit"] for end in ("head", "tail")])
+    centre = (ends.min(0) + ends.max(0)) / 2
+    c, s = np.cos(np.radians(degrees)), np.sin(np.radians(degrees))
+    turn = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    for b in bones:
+        for end in ("head", "tail"):
+            b[end] = list(centre + turn @ (np.array(b[end]) - centre))
+
+
 def heaviest_bone(path):
     """Per vertex, the name of the bone with the largest skin weight (None for a vertex with no weight)."""
     d = json.loads(path.read_text())
@@ -121,6 +133,8 @@ def cases(args, names):
             start = [dict(b) for b in artist_bones(args.data / f"{name}.json", args.fit_weight)[0]]
             hang_floating_bones(start)
             perturbed(start, V, np.random.default_rng(zlib.crc32(name.encode())))  # seeded per character
+            if args.turn:
+                turned(start, args.turn)
             yield name, name, start
         return
     groups = {}
@@ -135,6 +149,8 @@ def cases(args, names):
             hang_floating_bones(start)
             bbox_mapped(start, graphcvt.read_mesh(str(args.data / f"{source}.obj"))[0],
                         graphcvt.read_mesh(str(args.data / f"{name}.obj"))[0])
+            if args.turn:
+                turned(start, args.turn)
             yield name, source, start
 
 
@@ -157,6 +173,8 @@ def main():
     parser.add_argument("--max-iterations", type=int, default=200)
     parser.add_argument("--h-fraction", type=float, default=0.02, help="sampling interval, a fraction of the diagonal")
     parser.add_argument("--max-rounds", type=int, default=8, help="re-sampling rounds (section 4.1)")
+    parser.add_argument("--turn", type=float, default=0,
+                        help="turn each start this many degrees about the vertical first (Align First's facing)")
     parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
     parser.add_argument("names", nargs="*")
     args = parser.parse_args()

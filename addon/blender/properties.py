@@ -35,7 +35,9 @@ _OPTIONS = {
                     "(a template such as a metarig); 1 for a rig that already stands as the character does")),
     "align": (BoolProperty, "Align First", dict(
         description="First move the armature as a whole (one scale and a translation, or axis scales for CVT "
-                    "Energy) to fit the meshes: for an armature that starts far off or at the wrong size")),
+                    "Energy) to fit the meshes: for an armature that starts far off or at the wrong size. One "
+                    "whose left-right axis is the meshes' front-back axis is first turned a quarter about Z, "
+                    "its toes to where the feet point")),
     "mirror": (BoolProperty, "Mirror", dict(
         description="Where the meshes are their own mirror image across the x, y or z plane through their middle, "
                     "make the fitted armature symmetric too: each bone and its other side (Arm.L and Arm.R) "

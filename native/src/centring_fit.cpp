@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -269,6 +270,7 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
     if (counts == previous_counts) break;
     previous_counts = counts;
     ++result.rounds;
+    double radius = h, previous_value = std::numeric_limits<double>::infinity();  // the trust region, below
     for (int step = 1; step <= options.max_iterations; ++step) {
       ++iteration;
       const Points P = sample_positions(X, E, samples);
@@ -325,11 +327,15 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
       if (!next.allFinite()) throw std::runtime_error("centring fit: a step gave non-finite joints");
 
       // A trust region: no joint moves farther than one sampling interval per evaluation of the cells, which keeps
-      // the fixed point from overshooting where the centroids jump.
+      // the fixed point from overshooting where the centroids jump. Where it still overshoots, the step before this
+      // one raised C: the radius halves, and doubles back up to h after each step that lowers C. (Without this, the
+      // fixed point cycled on some rigs until max_iterations: docs/accuracy.md.)
+      radius = value > previous_value ? 0.5 * radius : std::min(h, 2 * radius);
+      previous_value = value;
       double move = largest_move(next, X);
-      if (move > h) {
-        next = X + (h / move) * (next - X);
-        move = h;
+      if (move > radius) {
+        next = X + (radius / move) * (next - X);
+        move = radius;
       }
       bool collapsed = false;
       for (Eigen::Index e = 0; e < E.rows() && !collapsed; ++e)

@@ -2,6 +2,7 @@
 
 #include <unordered_map>
 
+#include "graphcvt/facing.h"
 #include "graphcvt/mirror_symmetry.h"
 
 namespace graphcvt {
@@ -43,9 +44,24 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   fit_options.labelling.assign(result.graph.segment_is_link.size(), true);
   for (std::size_t e = 0; e < fit_options.labelling.size(); ++e)
     fit_options.labelling[e] = !result.graph.segment_is_link[e];
-  if (fit_options.mirror && fit_options.mirror_pairs.empty())
-    fit_options.mirror_pairs = pairs_by_name(bones, result.graph);
-  result.fit = fit_graph(V, T, result.graph.joints, result.graph.segments, fit_options);
+  const MirrorPairs named_pairs = pairs_by_name(bones, result.graph);
+  if (fit_options.mirror && fit_options.mirror_pairs.empty()) fit_options.mirror_pairs = named_pairs;
+  // Align First starts by turning the rig to face the mesh's way (facing.h); the rest of it is fit_graph's.
+  Facing facing{result.graph.joints};
+  if (options.align && options.fixed_joints.empty()) {
+    Segments bone_joints(static_cast<Eigen::Index>(result.graph.fitted_bones.size()), 2);
+    for (std::size_t k = 0; k < result.graph.fitted_bones.size(); ++k)
+      bone_joints.row(k) << result.graph.bone_head_joint[result.graph.fitted_bones[k]],
+          result.graph.bone_tail_joint[result.graph.fitted_bones[k]];
+    facing = faced_to_mesh(V, T, result.graph.joints, bone_joints, named_pairs);
+  }
+  result.fit = fit_graph(V, T, facing.joints, result.graph.segments, fit_options);
+  if (facing.quarter_turns != 0)
+    result.fit.warnings.push_back(
+        std::string("Align First turned the armature a quarter turn ") +
+        (facing.quarter_turns > 0 ? "counter-clockwise" : "clockwise") +
+        " seen from above: its left-right axis was the mesh's front-back axis" +
+        (facing.guessed ? " (which way is a guess: neither the mesh's feet nor the armature's toes point)" : ""));
   const Points& joints = result.fit.cancelled ? result.graph.joints : result.fit.joints;
   result.head_tail = graph_to_bones(bones, result.graph, joints);
 

@@ -1,6 +1,7 @@
 """Issue 2's self cases on real characters: each one's own rig, scaled by 0.85 about its bbox centre and every bone
 end moved by 2% of the bbox diagonal (tools/accuracy_self_cases.py, seeded per character), is fitted back closer to
 the artist's joints than it started by the centring fit. The paper's energy does not do this (docs/accuracy.md)."""
+import argparse
 import os
 import pathlib
 import sys
@@ -112,9 +113,9 @@ def test_both_ends_of_a_bone_moved_inside_never_meet():
 
 def test_a_floor_root_weighted_by_a_trace_is_left_out():
     """The Stegosaurus's floor root carries 0.48 of one vertex's weight and stands between the legs, outside the body.
-    Fitted, it draws the rig up towards the belly (9.00% of D before the terminal samples' targets moved h/4 out,
-    docs/math.md; 2.59% now); left out (the benchmark fits the bones with at least one vertex's worth of weight), the
-    rig comes back closer still (1.78%)."""
+    Fitted, it draws the rig up into the belly (8.16% of D from a start at 3.63%; 2.59% while the fixed trust region
+    cycled and held it lower, docs/accuracy.md); left out (the benchmark fits the bones with at least one vertex's
+    worth of weight), the rig comes back closer than it started (1.78%)."""
     name = "Dinosaur_Animated_Pack_-_Dec_2018__Stegosaurus"
     if not (DATA / f"{name}.obj").exists():
         pytest.skip("shared character data not found")
@@ -128,4 +129,45 @@ def test_a_floor_root_weighted_by_a_trace_is_left_out():
         before = head_error({b["name"]: b["head"] for b in start}, truth, weighted) / diagonal
         errors[fit_weight] = head_error({n: h for n, (h, _) in fit["bones"].items()}, truth, weighted) / diagonal
         print(f"fit weight {fit_weight}: J {100 * before:.2f}% -> {100 * errors[fit_weight]:.2f}%")
-    assert errors[cases.FIT_WEIGHT] < 0.8 * errors[0.0] and errors[0.0] < before
+    assert errors[cases.FIT_WEIGHT] < 0.8 * errors[0.0] and errors[cases.FIT_WEIGHT] < 0.8 * before
+
+
+@pytest.mark.parametrize("name, degrees", [("Animated_Men_Characters_-_Feb_2019__Male_Casual", 90),
+                                           ("Dinosaur_Animated_Pack_-_Dec_2018__Trex", -90)])
+def test_a_rig_turned_a_quarter_is_turned_back_by_align_first(name, degrees):
+    """The self case's start turned a quarter about the vertical faces across its mesh: Align First turns it back the
+    way its toes say (docs/math.md, "Facing") and the fit lands as from the unturned start; without Align First the
+    fit stays across the body."""
+    if not (DATA / f"{name}.obj").exists():
+        pytest.skip("shared character data not found")
+    V, T, truth, weighted, start, diagonal = self_case(DATA / f"{name}.obj", DATA / f"{name}.json", name)
+    turned = [dict(b) for b in start]
+    cases.turned(turned, degrees)
+
+    def error(bones, align):
+        fit = graphcvt.fit_bones(V, T, [dict(b) for b in bones], model="centring", pose_weight=1.0, align=align,
+                                 cell_reach=0.03, threads=1)
+        return head_error({n: h for n, (h, _) in fit["bones"].items()}, truth, weighted) / diagonal, fit["warnings"]
+
+    unturned, _ = error(start, True)
+    back, warnings = error(turned, True)
+    across, _ = error(turned, False)
+    print(f"{name} turned {degrees}: J {100 * back:.2f}% (unturned {100 * unturned:.2f}%, no Align First "
+          f"{100 * across:.2f}%)")
+    assert abs(back - unturned) < 0.002 and across > 0.1
+    assert any("quarter turn " + ("clockwise" if degrees > 0 else "counter-clockwise") in w for w in warnings)
+
+
+def test_the_fixed_point_settles_where_it_used_to_cycle():
+    """The Cat's cross case (the Dog's rig, mapped by the bboxes): with a trust region of a fixed h, the fixed point
+    cycled in every round until max_iterations (1,800 iterations in all, 8 rounds); halving the radius after a step
+    that raised C settles it in 2 rounds (docs/math.md, "The centring fit")."""
+    names = ["Animal_Pack_Vol.2_-_Jul_2017__Cat", "Animal_Pack_Vol.2_-_Jul_2017__Dog"]
+    if not all((DATA / f"{name}.obj").exists() for name in names):
+        pytest.skip("shared character data not found")
+    args = argparse.Namespace(cross=True, data=DATA, fit_weight=cases.FIT_WEIGHT, turn=0)
+    name, _, start = next(case for case in cases.cases(args, names) if case[0] == names[0])
+    V, T = graphcvt.read_mesh(str(DATA / f"{name}.obj"))
+    fit = graphcvt.fit_bones(V, T, start, model="centring", pose_weight=1.0, align=True, cell_reach=0.03, threads=1)
+    print(f"{fit['iterations']} iterations, {fit['rounds']} rounds")
+    assert fit["rounds"] <= 3 and fit["iterations"] < 200 + 2 * 200  # Align First's iterations count too

@@ -3,6 +3,7 @@
 
 import addon_utils
 import bpy
+import mathutils
 import numpy as np
 import pytest
 
@@ -67,3 +68,31 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
                if used and group.name in fitted_groups}
     assert holding <= deform  # every vertex goes to a deform bone of the generated rig
     assert {"DEF-spine", "DEF-upper_arm.L", "DEF-thigh.R"} <= holding
+
+
+def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene):
+    """The bundled human turned a quarter about Z faces +X, and the metarig still faces -Y, its left-right axis along
+    the body's front-back one. Align First turns it a quarter (docs/math.md, "Facing"), the way its toes point where
+    the feet point: its left bones land on the body's left, now +Y, inside the body."""
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
+    low, high = bs.bbox(bs.world_vertices([body])[0])
+    centre = mathutils.Vector((low + high) / 2)
+    turn = mathutils.Matrix.Translation(centre) @ mathutils.Matrix.Rotation(np.pi / 2, 4, 'Z') @ \
+        mathutils.Matrix.Translation(-centre)
+    body.matrix_world = turn @ body.matrix_world
+    bpy.context.view_layer.update()
+    bs.select([body, metarig], metarig)
+    fitted = [bone.name for bone in metarig.data.bones if bone.select]
+    assert bpy.ops.object.cvt_fit_armature(bones='SELECTED', group_prefix="DEF-", bind=False, align=True) == \
+        {"FINISHED"}
+    ends = bs.world_ends(metarig)
+    for name in fitted:
+        side = {".L": 1, ".R": -1}.get(name[-2:])
+        if side and not name.startswith("heel"):
+            assert side * ((ends[name][0] + ends[name][1]) / 2 - np.array(centre))[1] > 0, name
+    head, tail = ends["foot.L"]
+    assert tail[0] - head[0] > 0  # the toes point where the body faces
+    V, T = bs.world_vertices([body])
+    points = np.array([end for name in fitted for end in ends[name]])
+    outside = [name for name, w in zip(fitted, bs.winding_numbers(points, V, T).reshape(-1, 2)) if (w < 0.5).any()]
+    assert not outside, f"bone ends outside the mesh: {outside}"

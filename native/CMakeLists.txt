@@ -23,6 +23,7 @@ add_library(graphcvt SHARED
   src/fit.cpp
   src/vertex_labels.cpp
   src/surface_heat.cpp
+  src/joint_caps.cpp
   src/skeleton.cpp
   src/fit_bones.cpp
   src/mesh_io.cpp

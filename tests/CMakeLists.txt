@@ -14,6 +14,7 @@ add_executable(graphcvt_tests
   native/test_surface_heat.cpp
   native/test_mirror_symmetry.cpp
   native/test_facing.cpp
+  native/test_joint_caps.cpp
   native/test_robustness.cpp
   native/test_bad_input.cpp
   native/test_skeleton.cpp

@@ -8,9 +8,10 @@ the characters of shared/data (issue 5's segmentation figures, docs/accuracy.md)
 Per character: the mesh is built from NAME.obj (vertex order kept, so the artist's weights apply), an armature from
 NAME.json's joints with use_deform only on the bones that carry skin weight, and bone heat is run. S = share of
 vertices whose heaviest bone is the artist's heaviest; bone heat fails on a mesh when it leaves vertices without any
-weight. Ours: graphcvt.segment_labels for the artist's own joints (each weighted bone a segment of its own), both the
-segmentation the fit returns (heat: bone heat over the welded surface, surface_heat.h) and the paper's cells (each
-vertex to the bone of its nearest sample; samples every 0.02 of the diagonal)."""
+weight. Ours: the vertex groups graphcvt.fit_bones gives the artist's own bones where they are (the add-on's path;
+every weighted bone fitted, no joint moved), both the segmentation the fit returns (heat: bone heat over the welded
+surface, surface_heat.h, and joint caps, joint_caps.h) and the paper's cells (each vertex to the bone of its nearest
+sample; samples every 0.02 of the diagonal)."""
 import argparse
 import json
 import pathlib
@@ -72,13 +73,12 @@ def heaviest_groups(body, names):
     return best
 
 
-def our_bones(graphcvt, V, T, joints, weighted, segmentation, h):
-    """Per vertex, the weighted bone graphcvt's segmentation gives it, with the artist's joints as they are."""
-    bones = [k for k, (j, w) in enumerate(zip(joints, weighted))
-             if w and j["tail"] is not None and np.linalg.norm(np.subtract(j["tail"], j["head"])) > 1e-9]
-    X = np.array([end for k in bones for end in (joints[k]["head"], joints[k]["tail"])])
-    E = np.arange(2 * len(bones)).reshape(-1, 2)
-    return np.array(bones)[graphcvt.segment_labels(V, T, X, E, segmentation=segmentation, h=h)]
+def our_bones(graphcvt, V, T, bones, segmentation, h):
+    """Per vertex, the index among the artist's joints of the bone fit_bones gives it, the joints unmoved."""
+    fit = graphcvt.fit_bones(V, T, bones, model="paper", move_joints=False, mirror=False, segmentation=segmentation,
+                             h=h)
+    index = {b["name"]: k for k, b in enumerate(bones)}
+    return np.array([index[fit["bone_names"][k]] for k in fit["vertex_labels"]])
 
 
 def main():
@@ -93,7 +93,7 @@ def main():
         V, T = graphcvt.read_mesh(str(arguments.data / f"{name}.obj"))
         document = json.loads((arguments.data / f"{name}.json").read_text())
         joints = document["joints"]
-        _, weighted = artist_bones(arguments.data / f"{name}.json")
+        bones, weighted = artist_bones(arguments.data / f"{name}.json", fit_weight=0)  # every weighted bone
         artist = heaviest_bone(arguments.data / f"{name}.json")
         bone_names = [j["name"] for j in joints]
         truth = np.array([bone_names.index(b) if b is not None else -1 for b in artist])
@@ -109,9 +109,9 @@ def main():
         heat = heaviest_groups(body, made)
         h = 0.02 * np.linalg.norm(V.max(0) - V.min(0))
         start = time.monotonic()
-        ours = our_bones(graphcvt, V, T, joints, weighted, "heat", h)
+        ours = our_bones(graphcvt, V, T, bones, "heat", h)
         ours_seconds = time.monotonic() - start
-        cells = our_bones(graphcvt, V, T, joints, weighted, "cells", h)
+        cells = our_bones(graphcvt, V, T, bones, "cells", h)
         row = {"character": name, "vertices": len(V),
                "heat_unweighted": int((heat < 0).sum()), "heat_failed": bool((heat < 0).any()),
                "heat_S": float(np.mean(heat[scored] == truth[scored])), "heat_seconds": heat_seconds,

@@ -1,8 +1,10 @@
 #include "graphcvt/fit_bones.h"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include "graphcvt/facing.h"
+#include "graphcvt/joint_caps.h"
 #include "graphcvt/mirror_symmetry.h"
 
 namespace graphcvt {
@@ -89,6 +91,30 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
       if (slot == used) by_group.segment(i, used++) = group;
       by_group.weight(i, slot) += by_segment.weight(i, k);
     }
+  }
+
+  // A joint cap (joint_caps.h) goes wholly to the bone above its joint: the fitted ancestor of the bones starting
+  // there, as large as the shortest of them.
+  std::unordered_map<std::string, int> index;
+  for (std::size_t b = 0; b < bones.size(); ++b) index[bones[b].name] = static_cast<int>(b);
+  std::vector<CapJoint> cap_joints(joints.rows());
+  for (Eigen::Index j = 0; j < joints.rows(); ++j) cap_joints[j].position = joints.row(j);
+  for (int b : result.graph.fitted_bones) {
+    int above = bones[b].parent.empty() ? -1 : index.at(bones[b].parent);
+    while (above >= 0 && group_of_bone[above] < 0)
+      above = bones[above].parent.empty() ? -1 : index.at(bones[above].parent);
+    CapJoint& joint = cap_joints[result.graph.bone_head_joint[b]];
+    const double length =
+        (joints.row(result.graph.bone_tail_joint[b]) - joints.row(result.graph.bone_head_joint[b])).norm();
+    if (above < 0) continue;
+    if (joint.owner < 0) joint.owner = group_of_bone[above], joint.largest_cap = length;
+    joint.largest_cap = std::min(joint.largest_cap, length);
+  }
+  const std::vector<int> cap_owner = joint_cap_owners(V, T, cap_joints);
+  for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i) {
+    if (cap_owner[i] < 0) continue;
+    by_group.segment.row(i).setConstant(-1), by_group.weight.row(i).setZero();
+    by_group.segment(i, 0) = result.vertex_labels[i] = cap_owner[i], by_group.weight(i, 0) = 1;
   }
   return result;
 }

@@ -310,6 +310,14 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
   return weights;
 }
 
+std::vector<int> surface_pieces(const Points& V, const Triangles& T) {
+  const WeldedSoup soup = weld_positions(V, T);
+  const std::vector<int> piece = pieces(static_cast<int>(soup.positions.rows()), soup.triangles);
+  std::vector<int> of_vertex(V.rows());
+  for (Eigen::Index i = 0; i < V.rows(); ++i) of_vertex[i] = piece[soup.weld[i]];
+  return of_vertex;
+}
+
 std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& X, const Segments& E,
                              const HeatOptions& options) {
   const VertexWeights weights = heat_weights(V, T, X, E, options);

@@ -38,4 +38,8 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
 std::vector<int> heat_labels(const Points& V, const Triangles& T, const Points& X, const Segments& E,
                              const HeatOptions& options = {});
 
+// Per vertex of V, its piece of the soup: vertices at the same position are one, and triangles join their corners.
+// Two vertices have the same number exactly when they are in the same piece.
+std::vector<int> surface_pieces(const Points& V, const Triangles& T);
+
 }  // namespace graphcvt

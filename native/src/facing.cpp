@@ -106,11 +106,17 @@ Facing faced_to_mesh(const Points& V, const Triangles& T, const Points& X, const
   facing.guessed = !(std::abs(feet[forward]) > 0.01 * height && toes.norm() > 0.01 * height);
   facing.quarter_turns = facing.guessed || say > 0 ? +1 : -1;
 
-  // Turned about the vertical through the joints' bbox centre; Align First's one scale and translation follow.
-  const Vec3 centre = 0.5 * (X.colwise().minCoeff() + X.colwise().maxCoeff()).transpose();
-  for (Eigen::Index j = 0; j < X.rows(); ++j)
-    facing.joints.row(j) = (centre + quarter_turned(X.row(j).transpose() - centre, facing.quarter_turns)).transpose();
+  facing.joints = turned_a_quarter(X, facing.quarter_turns);  // Align First's one scale and translation follow
   return facing;
+}
+
+Points turned_a_quarter(const Points& X, int sign) {
+  if (X.rows() == 0) return X;
+  const Vec3 centre = 0.5 * (X.colwise().minCoeff() + X.colwise().maxCoeff()).transpose();
+  Points turned(X.rows(), 3);
+  for (Eigen::Index j = 0; j < X.rows(); ++j)
+    turned.row(j) = (centre + quarter_turned(X.row(j).transpose() - centre, sign)).transpose();
+  return turned;
 }
 
 }  // namespace graphcvt

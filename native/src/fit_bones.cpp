@@ -58,12 +58,21 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
     facing = faced_to_mesh(V, T, result.graph.joints, bone_joints, named_pairs);
   }
   result.fit = fit_graph(V, T, facing.joints, result.graph.segments, fit_options);
+  if (facing.guessed && !result.fit.cancelled) {
+    // Neither feet nor toes say which way: the other quarter turn is fitted too, and the lower energy wins.
+    FitResult other = fit_graph(V, T, turned_a_quarter(result.graph.joints, -facing.quarter_turns),
+                                result.graph.segments, fit_options);
+    if (other.cancelled || other.energy_history.back() < result.fit.energy_history.back())
+      result.fit = std::move(other), facing.quarter_turns = -facing.quarter_turns;
+  }
   if (facing.quarter_turns != 0)
     result.fit.warnings.push_back(
         std::string("Align First turned the armature a quarter turn ") +
         (facing.quarter_turns > 0 ? "counter-clockwise" : "clockwise") +
         " seen from above: its left-right axis was the mesh's front-back axis" +
-        (facing.guessed ? " (which way is a guess: neither the mesh's feet nor the armature's toes point)" : ""));
+        (facing.guessed ? " (which way by the fit's energy, both ways fitted: neither the mesh's feet nor the "
+                          "armature's toes point)"
+                        : ""));
   const Points& joints = result.fit.cancelled ? result.graph.joints : result.fit.joints;
   result.head_tail = graph_to_bones(bones, result.graph, joints);
 

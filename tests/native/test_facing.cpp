@@ -115,7 +115,7 @@ TEST(facing, a_template_facing_the_mesh_s_way_or_fitted_without_align_first_is_n
   for (const std::string& warning : across.fit.warnings) EXPECT_EQ(warning.find("quarter turn"), std::string::npos);
 }
 
-TEST(facing, without_feet_or_toes_the_turn_is_a_guess_and_says_so) {
+TEST(facing, without_feet_or_toes_both_turns_are_fitted_and_the_warning_says_so) {
   const Mesh mesh =
       with_arms(merged(block(-0.3, 0.3, -0.4, 0.4, 0, 2), block(0.3, 0.5, -0.1, 0.1, 1.5, 1.6)));  // a nose
   std::vector<Bone> bones{bone("spine", "", Vec3(0, 0, 0.2), Vec3(0, 0, 1.8)),
@@ -124,7 +124,7 @@ TEST(facing, without_feet_or_toes_the_turn_is_a_guess_and_says_so) {
   const BoneFitResult fit = fit_bones(mesh.V, mesh.T, bones, aligned_centring());
   EXPECT_GT(std::abs(tail_of(fit, "arm.L").y()), 1.1);  // into an arm, either one
   ASSERT_FALSE(fit.fit.warnings.empty());
-  EXPECT_NE(fit.fit.warnings.back().find("is a guess"), std::string::npos) << fit.fit.warnings.back();
+  EXPECT_NE(fit.fit.warnings.back().find("both ways fitted"), std::string::npos) << fit.fit.warnings.back();
 }
 
 }  // namespace

@@ -133,11 +133,12 @@ def test_a_floor_root_weighted_by_a_trace_is_left_out():
 
 
 @pytest.mark.parametrize("name, degrees", [("Animated_Men_Characters_-_Feb_2019__Male_Casual", 90),
-                                           ("Dinosaur_Animated_Pack_-_Dec_2018__Trex", -90)])
+                                           ("Dinosaur_Animated_Pack_-_Dec_2018__Trex", -90),
+                                           ("Monster_Pack_Animated_-_Aug_2018__Dragon", 90)])
 def test_a_rig_turned_a_quarter_is_turned_back_by_align_first(name, degrees):
     """The self case's start turned a quarter about the vertical faces across its mesh: Align First turns it back the
-    way its toes say (docs/math.md, "Facing") and the fit lands as from the unturned start; without Align First the
-    fit stays across the body."""
+    way its toes say (docs/math.md, "Facing"; the Dragon's toes say nothing, and the lower energy of both turns
+    decides) and the fit lands as from the unturned start; without Align First the fit stays across the body."""
     if not (DATA / f"{name}.obj").exists():
         pytest.skip("shared character data not found")
     V, T, truth, weighted, start, diagonal = self_case(DATA / f"{name}.obj", DATA / f"{name}.json", name)

@@ -24,10 +24,13 @@ Vec3 feet_direction(const Points& V, const Triangles& T);
 // tail joint) that run more across than up and whose midpoints lie in the lowest 15% of the joints' height.
 Vec3 toe_direction(const Points& X, const Segments& bones);
 
+// X turned a quarter about the vertical through its bbox centre: sign +1 counter-clockwise seen from above (x to y).
+Points turned_a_quarter(const Points& X, int sign);
+
 struct Facing {
   Points joints;          // turned and placed, or X as it was
   int quarter_turns = 0;  // +1 counter-clockwise seen from above, -1 clockwise, 0 not turned
-  bool guessed = false;   // turned, but neither the feet nor the toes said which way
+  bool guessed = false;   // turned, but neither the feet nor the toes said which way (fit_bones then fits both)
 };
 
 // X turned to face the mesh's way where its left-right axis (from `pairs`) is the horizontal axis normal to the

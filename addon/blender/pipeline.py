@@ -29,6 +29,7 @@ class PreparedFit:
     bones: ArmatureBones
     engine_bones: list
     soup: Soup
+    helpers: list  # deform bones left out as helpers (core.bones.HELPER_WEIGHT)
 
     def job(self):
         arguments = {"V": self.soup.V, "T": self.soup.T, "bones": self.engine_bones,
@@ -39,12 +40,13 @@ class PreparedFit:
 def prepare(context, armature, meshes, options):
     """@throws FitError naming the problem; the scene is unchanged"""
     check_editable(armature, meshes)
-    bones = read_bones(armature)
+    bones = read_bones(armature, meshes)
     engine_bones = bones.engine_bones(options.bones)
     soup = build_soup(read_meshes(context, armature, meshes))
     engine.load()
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
-                       engine_bones=engine_bones, soup=soup)
+                       engine_bones=engine_bones, soup=soup,
+                       helpers=bones.helpers() if options.bones == "DEFORM" else [])
 
 
 def engine_result(job):
@@ -98,8 +100,12 @@ def apply(context, prepared, result):
     except Exception as error:
         snapshot.restore(context)
         raise FitError(f"writing the fit failed, the scene was put back: {describe_error(error)}") from error
-    return report_entry(result, prepared.armature.name, [obj.name for obj in prepared.meshes],
-                        len(prepared.soup.V), len(prepared.soup.T))
+    entry = report_entry(result, prepared.armature.name, [obj.name for obj in prepared.meshes],
+                         len(prepared.soup.V), len(prepared.soup.T))
+    if prepared.helpers:
+        entry["warnings"].insert(0, f"not fitted, weighted by less than one vertex's worth (they follow their "
+                                    f"parents): {', '.join(prepared.helpers)}")
+    return entry
 
 
 def finish(context, prepared, job):

@@ -45,8 +45,24 @@ def check_editable(armature, meshes):
             raise FitError(f"mesh '{obj.name}' is linked from a library and cannot be given vertex groups")
 
 
-def read_bones(armature):
-    """The rest pose (Bone.head_local/tail_local are rest positions in armature space)."""
+def group_weights(meshes, names):
+    """Per bone name with a vertex group in the meshes, that group's weights summed over their vertices."""
+    sums = {}
+    for obj in meshes:
+        index = {group.index: group.name for group in obj.vertex_groups if group.name in names}
+        if not index:
+            continue
+        for name in index.values():
+            sums.setdefault(name, 0.0)
+        for vertex in obj.data.vertices:
+            for g in vertex.groups:
+                if g.group in index:
+                    sums[index[g.group]] += g.weight
+    return sums
+
+
+def read_bones(armature, meshes=()):
+    """The rest pose (Bone.head_local/tail_local are rest positions in armature space), and the meshes' weights."""
     bones = armature.data.bones
     count = len(bones)
     heads = np.empty(count * 3, dtype=np.float64)
@@ -60,7 +76,8 @@ def read_bones(armature):
         connected=[bone.use_connect for bone in bones],
         deform=[bone.use_deform for bone in bones],
         selected=[bone_selected(armature, bone) for bone in bones],
-        matrix=np.array(armature.matrix_world, dtype=np.float64))
+        matrix=np.array(armature.matrix_world, dtype=np.float64),
+        group_weights=group_weights(meshes, {bone.name for bone in bones}))
 
 
 def bone_selected(armature, bone):

@@ -2,7 +2,7 @@
 """An armature's bones as the engine's bone list (DESIGN.md "Armature to graph"), and the engine's new bone ends
 back in armature space, checked before anything is written."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -11,6 +11,11 @@ from .transforms import transform_points
 
 # Blender removes bones shorter than this when it leaves edit mode (armature_from_edit), in armature units.
 MIN_BONE_LENGTH = 1e-6
+
+# Where the meshes are already weighted to the armature, a deform bone whose vertex group adds up to less than one
+# vertex's worth is a helper weighted by a trace (a floor root): fitted, it draws the rig towards it (the
+# Stegosaurus's floor root, between its legs: 1.78% -> 8.16% of the diagonal, docs/accuracy.md). Its parent carries it.
+HELPER_WEIGHT = 1.0
 
 
 @dataclass
@@ -27,12 +32,23 @@ class ArmatureBones:
     deform: list
     selected: list
     matrix: np.ndarray
+    group_weights: dict = field(default_factory=dict)  # bone name -> its vertex group's weights summed over the
+                                                       # meshes (bones without a group are absent)
+
+    def helpers(self):
+        """The deform bones that 'DEFORM' leaves out: their groups add up to less than HELPER_WEIGHT, where some
+        deform bone's add up to that much (the meshes are weighted to this armature)."""
+        deform = [name for name, d in zip(self.names, self.deform) if d]
+        if not any(self.group_weights.get(name, 0) >= HELPER_WEIGHT for name in deform):
+            return []
+        return [name for name in deform if self.group_weights.get(name, HELPER_WEIGHT) < HELPER_WEIGHT]
 
     def fit_flags(self, which):
-        """Which bones the user asks to fit: every bone ('DEFORM') or the selected ones ('SELECTED'). The engine
-        fits a bone only if it is also a deform bone of non-zero length."""
+        """Which bones the user asks to fit: every bone but the helpers ('DEFORM') or the selected ones
+        ('SELECTED'). The engine fits a bone only if it is also a deform bone of non-zero length."""
         if which == "DEFORM":
-            return [True] * len(self.names)
+            helpers = set(self.helpers())
+            return [name not in helpers for name in self.names]
         if which == "SELECTED":
             return list(self.selected)
         raise FitError(f"unknown bone choice '{which}'")

@@ -63,3 +63,18 @@ def test_unusable_engine_results_are_refused(change, message):
     change(world)
     with pytest.raises(errors.FitError, match=message):
         bones.local_ends(world)
+
+
+def test_deform_leaves_out_a_helper_the_meshes_weight_by_a_trace():
+    """Where the meshes are weighted to the armature, a deform bone whose group adds up to less than one vertex's
+    worth (a floor root) is not fitted by 'DEFORM'; a bone without a group is, and so is every bone where no bone's
+    group reaches one vertex (a template over meshes weighted to another rig, or not at all)."""
+    bones = armature(deform=(True, True, True))
+    bones.group_weights = {"root": 0.48, "arm": 240.0}
+    assert bones.helpers() == ["root"]
+    assert [b["fit"] for b in bones.engine_bones("DEFORM")] == [False, True, True]  # ik: no group
+    assert [b["fit"] for b in bones.engine_bones("SELECTED")] == [False, True, False]  # the user's choice stands
+    bones.group_weights = {"root": 0.48, "arm": 0.2}
+    assert bones.helpers() == [] and all(b["fit"] for b in bones.engine_bones("DEFORM"))
+    bones.group_weights = {}
+    assert bones.helpers() == []

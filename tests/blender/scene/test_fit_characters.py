@@ -98,3 +98,24 @@ def test_align_first_brings_back_a_rig_placed_far_off(empty_scene):
     after = bs.mean_joint_error(bs.world_ends(armature, weighted), reference)
     print(f"far-off rig: mean joint error {before:.4f} -> {after:.4f}")
     assert after < 0.1 * before
+
+
+def test_a_helper_weighted_by_a_trace_is_not_fitted(empty_scene, addon):
+    """A deform bone whose vertex group holds less than one vertex's worth (a floor root, as the Stegosaurus's) is
+    left out by Deform Bones where the meshes are weighted to the rig: it follows its parent, and the report says
+    so (core.bones.HELPER_WEIGHT)."""
+    armature, meshes = bs.import_fbx(bs.character("Chick"))
+    bs.select([armature], armature)
+    bpy.ops.object.mode_set(mode='EDIT')
+    root = next(bone for bone in armature.data.edit_bones if bone.parent is None)
+    helper = armature.data.edit_bones.new("floor_root")
+    helper.head = root.head - root.vector
+    helper.tail = helper.head + 0.5 * root.vector
+    helper.parent, helper.use_deform = root, True
+    bpy.ops.object.mode_set(mode='OBJECT')
+    meshes[0].vertex_groups.new(name="floor_root").add([0], 0.3, 'REPLACE')
+    bs.select(meshes + [armature], armature)
+    entry, _ = addon.blender.pipeline.fit(bpy.context, armature, meshes,
+                                          addon.core.options.FitOptions(pose_weight=1.0))
+    assert "floor_root" not in entry["fitted_bones"] and len(entry["fitted_bones"]) > 5
+    assert any("floor_root" in warning and "less than one vertex" in warning for warning in entry["warnings"])

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "graphcvt/domain.h"
 #include "graphcvt/facing.h"
 #include "graphcvt/joint_caps.h"
 #include "graphcvt/mirror_symmetry.h"
@@ -40,6 +41,7 @@ MirrorPairs pairs_by_name(const std::vector<Bone>& bones, const SkeletonGraph& g
 BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones, const FitOptions& options,
                         const SkeletonOptions& skeleton_options) {
   validate_bones(bones);
+  validate_soup(V, T);  // before Align First's facing reads it
   BoneFitResult result;
   result.graph = skeleton_to_graph(bones, skeleton_options);
   FitOptions fit_options = options;

@@ -8,6 +8,7 @@
 #include "graphcvt/clipped_cells.h"
 #include "graphcvt/domain.h"
 #include "graphcvt/fit.h"
+#include "graphcvt/fit_bones.h"
 #include "test_meshes.h"
 
 namespace graphcvt::testing {
@@ -87,6 +88,22 @@ TEST(bad_input, indices_out_of_range) {
   Segments E = c.E;
   E(1, 1) = 7;
   EXPECT_THAT(fit_error(slab(), c.X, E), HasSubstr("segment 1 has a joint index out of range"));
+}
+
+// fit_bones checks the soup before Align First reads it to choose a turn.
+TEST(bad_input, fit_bones_with_align_first_names_a_bad_soup) {
+  std::vector<Bone> bones(1);
+  bones[0].name = "bone", bones[0].head = Vec3(-0.5, 0, 0), bones[0].tail = Vec3(0.5, 0, 0);
+  FitOptions options;
+  options.model = FitModel::centring, options.align = true;
+  Mesh mesh = slab();
+  mesh.T(5, 2) = 99;
+  EXPECT_THAT(error_of([&] { fit_bones(mesh.V, mesh.T, bones, options); }),
+              HasSubstr("triangle 5 has vertex index 99 out of range"));
+  mesh = slab();
+  mesh.V(3, 1) = std::nan("");
+  EXPECT_THAT(error_of([&] { fit_bones(mesh.V, mesh.T, bones, options); }),
+              HasSubstr("vertex 3 has a non-finite coordinate"));
 }
 
 TEST(bad_input, bad_segments) {

@@ -106,8 +106,32 @@ Facing faced_to_mesh(const Points& V, const Triangles& T, const Points& X, const
   facing.guessed = !(std::abs(feet[forward]) > 0.01 * height && toes.norm() > 0.01 * height);
   facing.quarter_turns = facing.guessed || say > 0 ? +1 : -1;
 
-  facing.joints = turned_a_quarter(X, facing.quarter_turns);  // Align First's one scale and translation follow
-  return facing;
+  facing.placed_on_the_box = placed_on_the_mesh_box(V, X);
+  facing.joints = turned_to_face(V, X, facing.quarter_turns, facing.placed_on_the_box);
+  return facing;  // Align First's one scale and translation follow
+}
+
+bool placed_on_the_mesh_box(const Points& V, const Points& X) {
+  if (V.rows() == 0 || X.rows() == 0) return false;
+  const Vec3 rig = X.colwise().maxCoeff() - X.colwise().minCoeff(),
+             mesh = V.colwise().maxCoeff() - V.colwise().minCoeff();
+  if (!(rig.x() > 0 && rig.y() > 0 && mesh.x() > 0 && mesh.y() > 0)) return false;
+  // How much longer each footprint is along x than along y, as a logarithm: > 0 longer along x.
+  const double rig_lean = std::log(rig.x() / rig.y()), mesh_lean = std::log(mesh.x() / mesh.y());
+  return std::min(std::abs(rig_lean), std::abs(mesh_lean)) > std::log(1.1) && rig_lean * mesh_lean > 0;
+}
+
+Points turned_to_face(const Points& V, const Points& X, int sign, bool place_on_the_box) {
+  Points turned = turned_a_quarter(X, sign);
+  if (!place_on_the_box || V.rows() == 0 || X.rows() == 0) return turned;
+  // The paper's placement (section 5, "Initialization", after [BP07]) along the two axes the turn swapped.
+  const Vec3 lo = turned.colwise().minCoeff(), hi = turned.colwise().maxCoeff();
+  const Vec3 mesh_lo = V.colwise().minCoeff(), mesh_hi = V.colwise().maxCoeff();
+  for (int a : {0, 1})
+    if (hi[a] > lo[a])
+      turned.col(a) =
+          ((turned.col(a).array() - lo[a]) * ((mesh_hi[a] - mesh_lo[a]) / (hi[a] - lo[a])) + mesh_lo[a]).matrix();
+  return turned;
 }
 
 Points turned_a_quarter(const Points& X, int sign) {

@@ -62,8 +62,9 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   result.fit = fit_graph(V, T, facing.joints, result.graph.segments, fit_options);
   if (facing.guessed && !result.fit.cancelled) {
     // Neither feet nor toes say which way: the other quarter turn is fitted too, and the lower energy wins.
-    FitResult other = fit_graph(V, T, turned_a_quarter(result.graph.joints, -facing.quarter_turns),
-                                result.graph.segments, fit_options);
+    FitResult other =
+        fit_graph(V, T, turned_to_face(V, result.graph.joints, -facing.quarter_turns, facing.placed_on_the_box),
+                  result.graph.segments, fit_options);
     if (other.cancelled || other.energy_history.back() < result.fit.energy_history.back())
       result.fit = std::move(other), facing.quarter_turns = -facing.quarter_turns;
   }
@@ -72,6 +73,8 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
         std::string("Align First turned the armature a quarter turn ") +
         (facing.quarter_turns > 0 ? "counter-clockwise" : "clockwise") +
         " seen from above: its left-right axis was the mesh's front-back axis" +
+        (facing.placed_on_the_box ? ", and placed its joints on the mesh's bounding box along x and y, as it had been"
+                                  : "") +
         (facing.guessed ? " (which way by the fit's energy, both ways fitted: neither the mesh's feet nor the "
                           "armature's toes point)"
                         : ""));

@@ -115,6 +115,48 @@ TEST(facing, a_template_facing_the_mesh_s_way_or_fitted_without_align_first_is_n
   for (const std::string& warning : across.fit.warnings) EXPECT_EQ(warning.find("quarter turn"), std::string::npos);
 }
 
+// The template mapped onto the mesh's bounding box axis by axis as it stands (the cross cases' map), facing across
+// it: its arms squeezed into the mesh's depth, its depth stretched over the mesh's width.
+std::vector<Bone> squeezed_onto(const Mesh& mesh, std::vector<Bone> bones) {
+  Vec3 lo = Vec3::Constant(1e9), hi = -lo;
+  for (const Bone& b : bones) lo = lo.cwiseMin(b.head).cwiseMin(b.tail), hi = hi.cwiseMax(b.head).cwiseMax(b.tail);
+  const Vec3 mesh_lo = mesh.V.colwise().minCoeff(), mesh_hi = mesh.V.colwise().maxCoeff();
+  for (Bone& b : bones)
+    for (Vec3* end : {&b.head, &b.tail})
+      for (int a : {0, 1}) (*end)[a] = mesh_lo[a] + ((*end)[a] - lo[a]) / (hi[a] - lo[a]) * (mesh_hi[a] - mesh_lo[a]);
+  return bones;
+}
+
+Points joints_of(const std::vector<Bone>& bones) {
+  Points X(2 * static_cast<Eigen::Index>(bones.size()), 3);
+  for (std::size_t b = 0; b < bones.size(); ++b) X.row(2 * b) = bones[b].head, X.row(2 * b + 1) = bones[b].tail;
+  return X;
+}
+
+TEST(facing, a_rig_placed_on_the_mesh_box_is_told_by_its_footprint) {
+  const Mesh mesh = blocky_character();  // 0.7 along x, 2.8 along y (the arms)
+  EXPECT_TRUE(placed_on_the_mesh_box(mesh.V, joints_of(squeezed_onto(mesh, template_facing_minus_y()))));
+  EXPECT_FALSE(placed_on_the_mesh_box(mesh.V, joints_of(template_facing_minus_y())));  // its own, 2.4 by 0.3
+  Points square(2, 3);                                                                 // 1 by 1.05: says nothing
+  square << 0, 0, 0, 1, 1.05, 1;
+  EXPECT_FALSE(placed_on_the_mesh_box(mesh.V, square));
+  Points flat(2, 3);  // no extent along y
+  flat << 0, 0, 0, 1, 0, 1;
+  EXPECT_FALSE(placed_on_the_mesh_box(mesh.V, flat));
+}
+
+TEST(facing, a_template_squeezed_into_the_mesh_box_across_it_is_placed_on_the_box_again_when_turned) {
+  const Mesh mesh = blocky_character();
+  const BoneFitResult fit =
+      fit_bones(mesh.V, mesh.T, squeezed_onto(mesh, template_facing_minus_y()), aligned_centring());
+  // Turned only, its arms would span the mesh's depth (0.7); placed on the box again, they reach the arms' ends.
+  EXPECT_GT(tail_of(fit, "arm.L").y(), 1.2);
+  EXPECT_LT(tail_of(fit, "arm.R").y(), -1.2);
+  EXPECT_GT(tail_of(fit, "foot.L").x() - tail_of(fit, "shin.L").x(), 0.2);  // the toes along the feet
+  ASSERT_FALSE(fit.fit.warnings.empty());
+  EXPECT_NE(fit.fit.warnings.back().find("bounding box"), std::string::npos) << fit.fit.warnings.back();
+}
+
 TEST(facing, without_feet_or_toes_both_turns_are_fitted_and_the_warning_says_so) {
   const Mesh mesh =
       with_arms(merged(block(-0.3, 0.3, -0.4, 0.4, 0, 2), block(0.3, 0.5, -0.1, 0.1, 1.5, 1.6)));  // a nose

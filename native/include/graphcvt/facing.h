@@ -1,8 +1,8 @@
 // Facing, a step of Align First (docs/math.md, "Facing"): a template may face another way than the character.
 // Game exports often face +x or +y, Blender's templates face -y. Where the template's left-right axis is the mesh's
 // front-back axis, the template is turned a quarter about the vertical (z, as in Blender), the way that points its
-// toes where the mesh's feet point, and its joints' bounding box is placed on the mesh's axis by axis, as the paper
-// places its templates (section 5, "Initialization", after [BP07]).
+// toes where the mesh's feet point. A template that had been placed on the mesh's bounding box as it stood loses that
+// placement in the turn, and is placed on the box again along the two horizontal axes.
 #pragma once
 
 #include "graphcvt/mirror_symmetry.h"
@@ -27,10 +27,21 @@ Vec3 toe_direction(const Points& X, const Segments& bones);
 // X turned a quarter about the vertical through its bbox centre: sign +1 counter-clockwise seen from above (x to y).
 Points turned_a_quarter(const Points& X, int sign);
 
+// Whether the rig X was placed on the mesh V's bounding box as it stands: its footprint (its joints' extents along x
+// and y) and the mesh's are each more than 10% longer one way than the other, and the same way. Then a rig facing
+// across the mesh has had its arms fitted into the mesh's depth (the cross cases' per-axis map does that), and its
+// proportions are the box's, not its own. A nearly square footprint says nothing.
+bool placed_on_the_mesh_box(const Points& V, const Points& X);
+
+// X turned a quarter (turned_a_quarter) to face the mesh V; with `place_on_the_box`, the turned joints' bounding box
+// is then placed on the mesh's along x and y, as the paper places its templates (section 5, after [BP07]).
+Points turned_to_face(const Points& V, const Points& X, int sign, bool place_on_the_box);
+
 struct Facing {
-  Points joints;          // turned and placed, or X as it was
-  int quarter_turns = 0;  // +1 counter-clockwise seen from above, -1 clockwise, 0 not turned
-  bool guessed = false;   // turned, but neither the feet nor the toes said which way (fit_bones then fits both)
+  Points joints;                   // turned and placed, or X as it was
+  int quarter_turns = 0;           // +1 counter-clockwise seen from above, -1 clockwise, 0 not turned
+  bool guessed = false;            // turned, but neither the feet nor the toes said which way (fit_bones fits both)
+  bool placed_on_the_box = false;  // turned, and placed on the mesh's box along x and y (placed_on_the_mesh_box)
 };
 
 // X turned to face the mesh's way where its left-right axis (from `pairs`) is the horizontal axis normal to the

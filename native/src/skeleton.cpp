@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -176,18 +177,41 @@ class SegmentList {
   std::vector<bool> is_link_;
 };
 
+// The link add_links gives `child`, as (ancestor end joint, child head joint); (-1, -1) if it has none.
+std::pair<int, int> link_of(const std::vector<Bone>& bones, const std::vector<int>& parents,
+                            const std::vector<bool>& fitted, const SkeletonGraph& graph, int child) {
+  const int a = nearest_fitted_ancestor(child, parents, fitted);
+  if (a < 0) return {-1, -1};
+  const int head = graph.bone_head_joint[child];
+  if (head == graph.bone_head_joint[a] || head == graph.bone_tail_joint[a]) return {-1, -1};
+  const Vec3& p = bones[child].head;
+  const bool head_nearer = (bones[a].head - p).norm() < (bones[a].tail - p).norm();
+  return {head_nearer ? graph.bone_head_joint[a] : graph.bone_tail_joint[a], head};
+}
+
 // A child not glued to its fitted ancestor A still belongs to A's part of the body: the link segment from A's
 // nearer end keeps the graph connected, so the fit cannot pull the child away from A (DESIGN.md).
 void add_links(const std::vector<Bone>& bones, const std::vector<int>& parents, const std::vector<bool>& fitted,
                const SkeletonGraph& graph, SegmentList& segments) {
   for (const int child : graph.fitted_bones) {
-    const int a = nearest_fitted_ancestor(child, parents, fitted);
-    if (a < 0) continue;
-    const int head = graph.bone_head_joint[child];
-    if (head == graph.bone_head_joint[a] || head == graph.bone_tail_joint[a]) continue;
-    const Vec3& p = bones[child].head;
-    const bool head_nearer = (bones[a].head - p).norm() < (bones[a].tail - p).norm();
-    segments.add(head_nearer ? graph.bone_head_joint[a] : graph.bone_tail_joint[a], head, a, true);
+    const auto [from, to] = link_of(bones, parents, fitted, graph, child);
+    if (from >= 0) segments.add(from, to, nearest_fitted_ancestor(child, parents, fitted), true);
+  }
+}
+
+// The unfitted bones between a fitted child and its carrier lie along the child's link: each takes the link of
+// its nearest such descendant (fewest bones down), so that it turns with the link and not with the carrier alone,
+// whose turn a short carrier magnifies along a long chain (the Avocado's forearm and hand, left out between a
+// short upper arm and the fingers).
+void add_spanning_links(const std::vector<Bone>& bones, const std::vector<int>& parents,
+                        const std::vector<bool>& fitted, SkeletonGraph& graph) {
+  std::vector<int> steps(bones.size(), std::numeric_limits<int>::max());
+  for (const int child : graph.fitted_bones) {
+    const std::pair<int, int> link = link_of(bones, parents, fitted, graph, child);
+    if (link.first < 0) continue;
+    int step = 1;
+    for (int b = parents[child]; b >= 0 && !fitted[b]; b = parents[b], ++step)
+      if (step < steps[b]) steps[b] = step, graph.spanning_link[b] = link;
   }
 }
 
@@ -302,7 +326,11 @@ SkeletonGraph skeleton_to_graph(const std::vector<Bone>& bones, const SkeletonOp
     graph.bone_tail_joint[b] = merger.joint_of(bones[b].tail, graph.bone_head_joint[b]);
     segments.add(graph.bone_head_joint[b], graph.bone_tail_joint[b], b, false);
   }
-  if (options.link_unconnected) add_links(bones, parents, fitted, graph, segments);
+  graph.spanning_link.assign(n, {-1, -1});
+  if (options.link_unconnected) {
+    add_links(bones, parents, fitted, graph, segments);
+    add_spanning_links(bones, parents, fitted, graph);
+  }
   graph.joints = merger.points();
   segments.write_to(graph);
   return graph;
@@ -317,6 +345,12 @@ std::vector<std::pair<Vec3, Vec3>> graph_to_bones(const std::vector<Bone>& bones
     const int head = graph.bone_head_joint[b], tail = graph.bone_tail_joint[b];
     if (head >= 0) {
       ends[b] = {joint(fitted_joints, head), joint(fitted_joints, tail)};
+      continue;
+    }
+    if (const auto [from, to] = graph.spanning_link[b]; from >= 0) {
+      const Similarity s = similarity_of_change(joint(graph.joints, from), joint(graph.joints, to),
+                                                joint(fitted_joints, from), joint(fitted_joints, to));
+      ends[b] = {s.apply(bones[b].head), s.apply(bones[b].tail)};
       continue;
     }
     const int a = graph.carrier[b];

@@ -138,6 +138,26 @@ TEST(skeleton_to_graph, link_from_nearest_fitted_ancestor_through_unfitted_paren
   EXPECT_EQ(g.segments(2, 1), g.bone_head_joint[2]);
 }
 
+// A fitted arm, a forearm and a hand left out, a fitted finger off the hand, and a twist helper off the forearm.
+std::vector<Bone> arm_with_a_forearm_left_out() {
+  std::vector<Bone> bones = {bone("Arm", "", {0, 0, 0}, {1, 0, 0}), bone("ForeArm", "Arm", {1, 0, 0}, {2, 0, 0}, true),
+                             bone("Hand", "ForeArm", {2, 0, 0}, {2.2, 0, 0}, true),
+                             bone("Finger", "Hand", {2.3, 0, 0}, {2.6, 0, 0}),
+                             bone("Twist", "ForeArm", {1.5, 0, 0}, {1.5, 0.2, 0})};
+  bones[1].fit = bones[2].fit = bones[4].fit = false;
+  return bones;
+}
+
+TEST(skeleton_to_graph, unfitted_bones_between_fitted_ones_are_spanned_by_the_link) {
+  const SkeletonGraph g = skeleton_to_graph(arm_with_a_forearm_left_out());
+  EXPECT_EQ(g.fitted_bones, (std::vector<int>{0, 3}));
+  const std::pair<int, int> link{g.bone_tail_joint[0], g.bone_head_joint[3]}, none{-1, -1};
+  EXPECT_EQ(g.spanning_link, (std::vector<std::pair<int, int>>{none, link, link, none, none}));
+  const std::vector<std::pair<int, int>> unlinked =
+      skeleton_to_graph(arm_with_a_forearm_left_out(), {false}).spanning_link;
+  EXPECT_EQ(unlinked, (std::vector<std::pair<int, int>>(5, none)));  // no links, nothing spans
+}
+
 TEST(skeleton_to_graph, siblings_from_one_point_share_one_link) {
   // Two fingers start at the same point away from the hand: both links would join the same two joints.
   const std::vector<Bone> bones = {bone("Hand", "", {0, 0, 0}, {1, 0, 0}),
@@ -279,6 +299,20 @@ TEST(graph_to_bones, carried_bones_follow_their_ancestor_similarity) {
       expect_near(ends[b].second, S(bones[b].tail), 1e-12);
     }
   }
+}
+
+TEST(graph_to_bones, bones_between_fitted_ones_turn_with_the_link_not_the_carrier) {
+  const std::vector<Bone> bones = arm_with_a_forearm_left_out();
+  const SkeletonGraph g = skeleton_to_graph(bones);
+  Points moved = g.joints;  // the arm stays; the finger swings a quarter about z round the arm's tail, 1.3 from it
+  moved.row(g.bone_head_joint[3]) << 1, 1.3, 0;
+  moved.row(g.bone_tail_joint[3]) << 1, 1.6, 0;
+  const auto ends = graph_to_bones(bones, g, moved);
+  expect_near(ends[1].first, Vec3(1, 0, 0), 1e-12);  // the forearm and the hand lie along the turned link
+  expect_near(ends[1].second, Vec3(1, 1, 0), 1e-12);
+  expect_near(ends[2].second, Vec3(1, 1.2, 0), 1e-12);
+  expect_near(ends[4].first, bones[4].head, 1e-12);  // the twist helper spans nothing: it stays with the arm
+  expect_near(ends[4].second, bones[4].tail, 1e-12);
 }
 
 TEST(graph_to_bones, reversed_ancestor_turns_followers_by_half_a_turn) {

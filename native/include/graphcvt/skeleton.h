@@ -30,7 +30,10 @@ struct SkeletonGraph {
   std::vector<bool> segment_is_link;
   std::vector<int> bone_head_joint;  // #bones: joint of the head, -1 if the bone is not fitted
   std::vector<int> bone_tail_joint;
-  std::vector<int> carrier;       // #bones: nearest fitted ancestor of an unfitted bone (-1: none or fitted)
+  std::vector<int> carrier;  // #bones: nearest fitted ancestor of an unfitted bone (-1: none or fitted)
+  // #bones: for an unfitted bone on the way from its carrier to a fitted descendant joined to it by a link, the
+  // link's joints (carrier end, descendant head), from the nearest such descendant; (-1, -1) otherwise.
+  std::vector<std::pair<int, int>> spanning_link;
   std::vector<int> fitted_bones;  // indices of the fitted bones, in input order
 };
 
@@ -43,7 +46,9 @@ std::vector<int> parents_first_order(const std::vector<Bone>& bones);
 SkeletonGraph skeleton_to_graph(const std::vector<Bone>& bones, const SkeletonOptions& options = {});
 
 // New (head, tail) of every bone: fitted bones from the fitted joints, the others moved rigidly (rotation,
-// uniform scale, translation) with their nearest fitted ancestor, or left in place when there is none.
+// uniform scale, translation) with the link that spans them (a forearm left out between a fitted upper arm and fitted
+// fingers turns with the link from the one to the others), else with their nearest fitted ancestor, or left in
+// place when there is none.
 std::vector<std::pair<Vec3, Vec3>> graph_to_bones(const std::vector<Bone>& bones, const SkeletonGraph& graph,
                                                   const Points& fitted_joints);
 

@@ -95,7 +95,10 @@ Facing faced_to_mesh(const Points& V, const Triangles& T, const Points& X, const
   const int rig_left_right = left_right_axis(X, pairs);
   if (rig_left_right < 0 || V.rows() == 0 || X.rows() == 0) return facing;
   const Vec3 lo = V.colwise().minCoeff(), hi = V.colwise().maxCoeff();
-  const auto plane = mirror_plane(V, T, 0.005 * (hi - lo).norm());
+  // The mesh's left-right axis: its mirror plane as Mirror finds it, else a rougher one (a character posed a little
+  // off its symmetry, as the Zombie's arms are, or with an uneven part, as the Peach's leaf, still faces one way).
+  auto plane = mirror_plane(V, T, 0.005 * (hi - lo).norm());
+  if (!plane) plane = mirror_plane(V, T, 0.02 * (hi - lo).norm(), 0.8);
   if (!plane || plane->axis == up || plane->axis == rig_left_right) return facing;
 
   // Which quarter turn: the one that points the toes along the feet, on the mesh's front-back axis.

@@ -18,19 +18,21 @@ Mesh block(double x0, double x1, double y0, double y1, double z0, double z1) {
   return box(Vec3(std::min(x0, x1), std::min(y0, y1), z0), Vec3(std::max(x0, x1), std::max(y0, y1), z1));
 }
 
-// The body with two arms out along y, 0.4 to 1.4 from the middle, at shoulder height.
-Mesh with_arms(const Mesh& body) {
-  return merged(merged(body, block(-0.1, 0.1, 0.4, 1.4, 1.7, 1.9)), block(-0.1, 0.1, -0.4, -1.4, 1.7, 1.9));
+// The body with two arms out along y, 0.4 to 1.4 from the middle, at shoulder height (the left one, along +y,
+// lowered by `left_arm_drop`).
+Mesh with_arms(const Mesh& body, double left_arm_drop = 0) {
+  return merged(merged(body, block(-0.1, 0.1, 0.4, 1.4, 1.7 - left_arm_drop, 1.9 - left_arm_drop)),
+                block(-0.1, 0.1, -0.4, -1.4, 1.7, 1.9));
 }
 
 // A blocky character mirrored across y = 0: a body, two legs, feet pointing along +x (or -x), arms out along y.
-Mesh blocky_character(double feet_point = +1) {
+Mesh blocky_character(double feet_point = +1, double left_arm_drop = 0) {
   Mesh mesh = box(Vec3(-0.3, -0.4, 1), Vec3(0.3, 0.4, 2));
   for (const double side : {-1.0, 1.0}) {
     mesh = merged(mesh, block(-0.1, 0.1, 0.1 * side, 0.3 * side, 0.1, 1));                            // a leg
     mesh = merged(mesh, block(-0.1 * feet_point, 0.4 * feet_point, 0.1 * side, 0.3 * side, 0, 0.1));  // its foot
   }
-  return with_arms(mesh);
+  return with_arms(mesh, left_arm_drop);
 }
 
 Bone bone(const std::string& name, const std::string& parent, const Vec3& head, const Vec3& tail) {
@@ -99,6 +101,20 @@ TEST(facing, a_template_facing_across_the_mesh_is_turned_to_point_its_toes_where
               std::string::npos)
         << fit.fit.warnings.back();
   }
+}
+
+TEST(facing, a_character_posed_a_little_off_its_symmetry_still_turns_the_template) {
+  // The left arm 1.4% of the diagonal lower than the right, and a leaf on the head's left: 1 in 8 vertices has no
+  // image within 0.5% of the diagonal, all within 2%.
+  const Mesh mesh = merged(blocky_character(+1, 0.05), block(-0.05, 0.05, 0.2, 0.35, 2, 2.05));
+  const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+  ASSERT_FALSE(mirror_plane(mesh.V, mesh.T, 0.005 * diagonal));  // Mirror sees no plane
+  const BoneFitResult fit = fit_bones(mesh.V, mesh.T, template_facing_minus_y(), aligned_centring());
+  EXPECT_GT(tail_of(fit, "arm.L").y(), 1.1);
+  EXPECT_LT(tail_of(fit, "arm.R").y(), -1.1);
+  ASSERT_FALSE(fit.fit.warnings.empty());
+  EXPECT_NE(fit.fit.warnings.back().find("a quarter turn counter-clockwise"), std::string::npos)
+      << fit.fit.warnings.back();
 }
 
 TEST(facing, a_template_facing_the_mesh_s_way_or_fitted_without_align_first_is_not_turned) {

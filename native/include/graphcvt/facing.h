@@ -45,7 +45,8 @@ struct Facing {
 };
 
 // X turned to face the mesh's way where its left-right axis (from `pairs`) is the horizontal axis normal to the
-// mesh's own, the mirror plane's normal (mirror_plane, within 0.5% of the diagonal); else X as it is.
+// mesh's own, the mirror plane's normal (mirror_plane: within 0.5% of the diagonal for 90% of the vertices, as
+// Mirror finds it, else within 2% for 80%); else X as it is.
 Facing faced_to_mesh(const Points& V, const Triangles& T, const Points& X, const Segments& bones,
                      const MirrorPairs& pairs);
 

@@ -104,13 +104,13 @@ std::vector<CellMoments> centring_cells(const Domain& domain, const FitOptions& 
   std::vector<bool> reaches(E.rows(), false);  // a segment with some sample whose cut cell holds mesh
   for (std::size_t k = 0; k < cells.size(); ++k)
     if (cells[k].mass > 0) reaches[samples.edge[k]] = true;
-  bool some_empty = false;
+  std::vector<bool> uncut(cells.size(), false);  // the samples of those that reach nothing, whose cells are redone
   for (std::size_t k = 0; k < cells.size(); ++k)
-    if (!reaches[samples.edge[k]]) cuts.reach[k] = 0, some_empty = true;
-  if (!some_empty) return cells;
-  const std::vector<CellMoments> whole = clipped_cells(domain, P, options.method, options.threads, cuts);
+    if (!reaches[samples.edge[k]]) cuts.reach[k] = 0, uncut[k] = true;
+  if (std::find(uncut.begin(), uncut.end(), true) == uncut.end()) return cells;
+  const std::vector<CellMoments> whole = clipped_cells(domain, P, options.method, options.threads, cuts, uncut);
   for (std::size_t k = 0; k < cells.size(); ++k)
-    if (cuts.reach[k] == 0) cells[k] = whole[k];
+    if (uncut[k]) cells[k] = whole[k];
   return cells;
 }
 

@@ -46,19 +46,25 @@ std::vector<BisectorPlane> site_planes(const Points& P, const VoronoiNeighbours&
 }  // namespace
 
 std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads,
-                                       const CellCuts& cuts) {
+                                       const CellCuts& cuts, const std::vector<bool>& wanted) {
   if (!cuts.reach.empty() && cuts.reach.size() != static_cast<std::size_t>(P.rows()))
     throw std::invalid_argument("cell cuts have " + std::to_string(cuts.reach.size()) + " reaches for " +
                                 std::to_string(P.rows()) + " points");
   if (cuts.axes.rows() > 0 && cuts.axes.rows() != P.rows())
     throw std::invalid_argument("cell cuts have " + std::to_string(cuts.axes.rows()) + " axes for " +
                                 std::to_string(P.rows()) + " points");
+  if (!wanted.empty() && wanted.size() != static_cast<std::size_t>(P.rows()))
+    throw std::invalid_argument(std::to_string(wanted.size()) + " cells wanted of " + std::to_string(P.rows()) +
+                                " points");
   if (P.rows() == 0) throw std::invalid_argument("no points to compute cells for");
   if (method == ClipMethod::fast && !domain.indexed)
     throw std::logic_error("the fast clipper needs a domain prepared with its tree (prepare_domain with_tree)");
   const VoronoiNeighbours voronoi = voronoi_neighbours(P);
   const int site_count = static_cast<int>(voronoi.site_point.size());
   std::vector<CellMoments> site_cells(site_count);
+  std::vector<bool> site_wanted(site_count, wanted.empty());
+  for (std::size_t i = 0; i < wanted.size(); ++i)
+    if (wanted[i]) site_wanted[voronoi.site_of_point[i]] = true;
   const int thread_count = threads > 0 ? threads : omp_get_max_threads();
 
   // Each cell is computed by one thread into its own slot and nothing is summed across threads, so the result
@@ -70,6 +76,7 @@ std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, Cl
     LocalClipScratch local_scratch;
 #pragma omp for schedule(dynamic, 1)
     for (int site = 0; site < site_count; ++site) {
+      if (!site_wanted[site]) continue;
       try {
         const Vec3 p = P.row(voronoi.site_point[site]);
         const std::vector<BisectorPlane> planes = site_planes(P, voronoi, site, cuts);

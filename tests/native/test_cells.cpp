@@ -171,6 +171,26 @@ TEST(cells, cells_cut_to_a_cube_or_a_prism_about_their_point_are_exact_and_the_s
   }
 }
 
+TEST(cells, only_the_wanted_cells_are_clipped_and_they_are_the_same_cells) {
+  const Mesh mesh = torus(1.0, 0.35, 24, 12);
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
+  Points P = random_points(40, domain.bbox_min, domain.bbox_max, 5);
+  P.row(7) = P.row(3);  // coincident points share their cell: wanting one of them gives its share
+  std::vector<bool> wanted(40, false);
+  for (int k : {0, 3, 8, 39}) wanted[k] = true;
+  const CellCuts cuts{std::vector<double>(40, 0.3), Points()};
+  for (ClipMethod method : {ClipMethod::fast, ClipMethod::pipeline}) {
+    const std::vector<CellMoments> all = clipped_cells(domain, P, method, 1, cuts);
+    const std::vector<CellMoments> some = clipped_cells(domain, P, method, 2, cuts, wanted);
+    for (Eigen::Index k = 0; k < P.rows(); ++k) {
+      const bool computed = wanted[k] || k == 7;  // 7 is 3's site
+      EXPECT_EQ(some[k].mass, computed ? all[k].mass : 0.0) << k;
+      EXPECT_EQ(some[k].first_moment, computed ? all[k].first_moment : Vec3::Zero()) << k;
+    }
+  }
+  EXPECT_THROW(clipped_cells(domain, P, ClipMethod::fast, 1, {}, std::vector<bool>(3, true)), std::invalid_argument);
+}
+
 TEST(cells, single_point_cell_is_the_whole_domain) {
   const Mesh mesh = l_solid();
   const Domain domain = prepare_domain(mesh.V, mesh.T, true);

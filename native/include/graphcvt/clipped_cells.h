@@ -28,7 +28,9 @@ struct CellCuts {
 };
 
 // @param[in] cuts     empty (the default), or one reach (and axis) per point of P
+// @param[in] wanted   empty (the default): every cell; else one flag per point of P, and only the flagged points'
+//                     cells are clipped (the others come back empty; the Voronoi diagram is still all of P's)
 std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads = 0,
-                                       const CellCuts& cuts = {});
+                                       const CellCuts& cuts = {}, const std::vector<bool>& wanted = {});
 
 }  // namespace graphcvt

@@ -187,6 +187,12 @@ SamplePull sample_pull(const Domain& domain, const Points& X, const Segments& E,
   return pull;
 }
 
+// Align First's steps at most: four parameters, each step moving no joint more than h, settle within a few dozen
+// steps where they settle at all. Where they do not, they creep, and the fixed point ends about as well from where 50
+// steps leave them: of the 130 cases of docs/accuracy.md four ran to 200 (the Cat's cross case 8.2 s, now 1.2 s;
+// the Stegosaurus's J 3.94% -> 3.58% of D, the Parasaurolophus's 4.15% -> 4.33%), and the means stay 1.97%, 2.42%.
+constexpr int align_iterations = 50;
+
 // The graph moved as a whole, before the fixed point: x_i = o + s (x0_i - o) + t, one scale s and a translation t
 // about the start's centroid o, chosen by the same centring with the cells re-clipped at each step (the paper's
 // initialisation by bounding boxes, section 5, done by the cells themselves): a 4 by 4 least-squares problem per
@@ -204,7 +210,7 @@ Points aligned_as_a_whole(const Domain& domain, const Points& start, const Segme
   Parameters theta(1, 0, 0, 0);
   const auto place = [&](const Parameters& q) { return Points((q[0] * Y).rowwise() + (o + q.tail<3>()).transpose()); };
   Points X = start;
-  for (int step = 1; step <= options.max_iterations; ++step) {
+  for (int step = 1; step <= std::min(options.max_iterations, align_iterations); ++step) {
     ++iteration;
     const Points P = sample_positions(X, E, samples);
     const std::vector<CellMoments> cells = centring_cells(domain, options, X, E, samples, P);

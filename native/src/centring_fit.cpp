@@ -267,16 +267,14 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
     }
   }
   Points X = rest;
-  std::vector<std::vector<int>> earlier_counts;
+  SampleCountRounds counts_so_far;
   // Rounds as in the paper's section 4.1: the lambdas stay fixed while the fixed point runs, so that the samples
   // move continuously with the joints; then the graph is re-sampled, until the sample counts settle, or come back
   // to those of an earlier round: a bone whose length sits at a multiple of h gains and loses a sample in turn
   // (the Parasaurolophus's cross case cycled through 8 rounds, 638 iterations; 471 with the cycle stopped).
   for (int round = 0; round < options.max_rounds; ++round) {
     samples = sample_graph(X, E, h);
-    const std::vector<int> counts = samples_per_segment(samples, static_cast<int>(E.rows()));
-    if (std::find(earlier_counts.begin(), earlier_counts.end(), counts) != earlier_counts.end()) break;
-    earlier_counts.push_back(counts);
+    if (counts_so_far.seen_before(samples_per_segment(samples, static_cast<int>(E.rows())))) break;
     ++result.rounds;
     double radius = h, previous_value = std::numeric_limits<double>::infinity();  // the trust region, below
     for (int step = 1; step <= options.max_iterations; ++step) {

@@ -157,18 +157,16 @@ Points minimise(const Domain& domain, const JointParametrisation& joints, const 
   return objective.best().rows() ? objective.best() : joints.joints(joints.initial());
 }
 
-// Re-samples from the new joints and runs again until the sample counts stop changing (section 4.1); `samples`
-// ends as the last round's.
+// Re-samples from the new joints and runs again until the sample counts settle, or come back to an earlier round's
+// (section 4.1; SampleCountRounds); `samples` ends as the last round's.
 template <typename MakeParametrisation>
 Points fit_in_rounds(const Domain& domain, Points joints, const Points& rest, const Segments& E, double h,
                      const FitOptions& options, const Normalisation& units, FitResult& result, Samples& samples,
                      MakeParametrisation make_parametrisation) {
-  std::vector<int> previous_counts;
+  SampleCountRounds counts_so_far;
   for (int round = 0; round < options.max_rounds && !result.cancelled; ++round) {
     samples = sample_graph(joints, E, h);
-    const std::vector<int> counts = samples_per_segment(samples, static_cast<int>(E.rows()));
-    if (counts == previous_counts) break;
-    previous_counts = counts;
+    if (counts_so_far.seen_before(samples_per_segment(samples, static_cast<int>(E.rows())))) break;
     ++result.rounds;
     const auto parametrisation = make_parametrisation(joints);
     joints = minimise(domain, *parametrisation, rest, E, samples, options, units, h, result.rounds - 1, result);

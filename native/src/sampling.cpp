@@ -64,4 +64,10 @@ std::vector<int> samples_per_segment(const Samples& samples, int segment_count) 
   return count;
 }
 
+bool SampleCountRounds::seen_before(const std::vector<int>& counts) {
+  if (std::find(earlier_.begin(), earlier_.end(), counts) != earlier_.end()) return true;
+  earlier_.push_back(counts);
+  return false;
+}
+
 }  // namespace graphcvt

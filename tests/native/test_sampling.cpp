@@ -63,5 +63,15 @@ TEST(sampling, tiny_h_is_refused_rather_than_exhausting_memory) {
   EXPECT_THROW(sample_graph(X, E, std::nan("")), std::invalid_argument);
 }
 
+TEST(sampling, rounds_end_when_the_counts_come_back_to_any_earlier_round) {
+  SampleCountRounds rounds;
+  EXPECT_FALSE(rounds.seen_before({9, 5, 7}));
+  EXPECT_FALSE(rounds.seen_before({8, 5, 7}));
+  EXPECT_FALSE(rounds.seen_before({8, 4, 7}));
+  EXPECT_TRUE(rounds.seen_before({8, 4, 7}));  // settled
+  EXPECT_TRUE(rounds.seen_before({9, 5, 7}));  // a cycle back to the first round
+  EXPECT_FALSE(rounds.seen_before({9, 5}));
+}
+
 }  // namespace
 }  // namespace graphcvt

@@ -26,4 +26,15 @@ Points sample_positions(const Points& X, const Segments& E, const Samples& sampl
 // Number of samples on each segment (compared between re-sampling rounds).
 std::vector<int> samples_per_segment(const Samples& samples, int segment_count);
 
+// The sample counts of the re-sampling rounds so far (section 4.1). Rounds end when the counts settle, or come back
+// to those of an earlier round: a bone whose length sits near a multiple of h gains and loses a sample in turn.
+class SampleCountRounds {
+ public:
+  // @returns whether `counts` were seen in an earlier round (they are recorded otherwise)
+  bool seen_before(const std::vector<int>& counts);
+
+ private:
+  std::vector<std::vector<int>> earlier_;
+};
+
 }  // namespace graphcvt

@@ -1,0 +1,179 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Rigify's basic human metarig fitted into every human of shared/data with the add-on, scored against the
+artist's joints (docs/accuracy.md, "Metarig cases"): the add-on's main job, measured.
+
+    blender --background --factory-startup --python tools/metarig_cases.py -- [--build-dir build] [--data DIR]
+            [--set OPTION=VALUE ...] [--json OUT.json] [NAME ...]
+
+Per character (every one whose rig has shoulders, elbows, wrists, hips, knees, ankles, a neck and a head under
+either naming the data uses): the mesh from NAME.obj, the metarig turned to face the way the artist's rig does (its
+left arm on the rig's left), scaled to the mesh's height and stood on its floor at the middle of its bbox, as a
+user would set it up, then fitted by the add-on's pipeline with core.options.FitOptions (its defaults, changed by
+--set: e.g. --set pose_weight=1 --set align=true) on the bones that become DEF- bones. J = mean distance of the 14
+joints (both sides' shoulder, elbow, wrist, hip, knee, ankle; the neck's base and the head's) to the artist's, in %
+of the mesh's bbox diagonal, before and after the fit."""
+import argparse
+import json
+import math
+import pathlib
+import sys
+import time
+
+import addon_utils
+import bpy
+import numpy as np
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "tests" / "blender" / "scene"))
+import blender_scene as bs  # noqa: E402
+
+sys.path.insert(0, str(REPO / "tools"))
+import demo  # noqa: E402
+
+# metarig joint (bone, end) -> the artist's joint (bone, end), for the two namings of the data's human rigs
+SIDES = {"L": ("L", "Left"), "R": ("R", "Right")}
+
+
+def joint_map(names):
+    """{(metarig bone, 'head'|'tail'): (artist bone, 'head'|'tail')} for a rig whose bone names are `names`, or
+    None when the rig lacks one of the joints."""
+    pairs = {}
+    for side, (dot, word) in SIDES.items():
+        quaternius = {"upper_arm": ("UpperArm." + dot, "head"), "forearm": ("LowerArm." + dot, "head"),
+                      "hand": ("Palm." + dot, "head"), "thigh": ("UpperLeg." + dot, "head"),
+                      "shin": ("LowerLeg." + dot, "head"), "foot": ("LowerLeg." + dot, "tail")}
+        mixamo = {"upper_arm": (word + "Arm", "head"), "forearm": (word + "ForeArm", "head"),
+                  "hand": (word + "Hand", "head"), "thigh": (word + "UpLeg", "head"),
+                  "shin": (word + "Leg", "head"), "foot": (word + "Foot", "head")}
+        chosen = next((m for m in (quaternius, mixamo) if all(bone in names for bone, _ in m.values())), None)
+        if chosen is None:
+            return None
+        pairs.update({(f"{bone}.{side}", "head"): artist for bone, artist in chosen.items()})
+    if not {"Neck", "Head"} <= set(names):
+        return None
+    pairs[("spine.004", "head")] = ("Neck", "head")
+    pairs[("spine.006", "head")] = ("Head", "head")
+    return pairs
+
+
+def parse_arguments():
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    parser = argparse.ArgumentParser(prog="metarig_cases.py")
+    parser.add_argument("--build-dir", type=pathlib.Path, default=REPO / "build")
+    parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
+    parser.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE",
+                        help="a core.options.FitOptions field and its value (JSON, or a bare string)")
+    parser.add_argument("--json", type=pathlib.Path)
+    parser.add_argument("--pictures", type=pathlib.Path, help="a folder for one picture per character (demo.py's)")
+    parser.add_argument("names", nargs="*")
+    return parser.parse_args(argv)
+
+
+def option_values(settings, FitOptions):
+    values = {}
+    for setting in settings:
+        name, _, text = setting.partition("=")
+        if name not in FitOptions.names():
+            raise SystemExit(f"metarig_cases.py: no option {name!r}; the options are {', '.join(FitOptions.names())}")
+        try:
+            values[name] = json.loads(text)
+        except json.JSONDecodeError:
+            values[name] = text
+    return values
+
+
+def scene(V, T, left_direction):
+    """The mesh and the metarig facing so that its left arm points along `left_direction` (x, y), scaled to the
+    mesh's height, on its floor at its bbox's middle; the bones that become DEF- bones selected."""
+    bpy.ops.wm.read_homefile(use_empty=True)
+    mesh = bpy.data.meshes.new("body")
+    mesh.from_pydata(V.tolist(), [], T.tolist())
+    body = bpy.data.objects.new("body", mesh)
+    bpy.context.scene.collection.objects.link(body)
+    bpy.ops.object.armature_basic_human_metarig_add()
+    metarig = bpy.context.active_object
+    rig_low, rig_high = bs.bbox(np.array([end for pair in bs.world_ends(metarig).values() for end in pair]))
+    low, high = bs.bbox(V)
+    scale = (high[2] - low[2]) / (rig_high[2] - rig_low[2])
+    metarig.scale = (scale,) * 3
+    metarig.rotation_euler = (0, 0, math.atan2(left_direction[1], left_direction[0]))  # its left arm is along +x
+    bpy.context.view_layer.update()
+    rig_low, rig_high = bs.bbox(np.array([end for pair in bs.world_ends(metarig).values() for end in pair]))
+    metarig.location = ((low[0] + high[0] - rig_low[0] - rig_high[0]) / 2,
+                        (low[1] + high[1] - rig_low[1] - rig_high[1]) / 2, low[2] - rig_low[2])
+    bs.select([metarig], metarig)
+    bpy.ops.object.transform_apply(location=True, rotation=True, scale=True)
+    for bone in metarig.data.bones:  # heel.02 marks the foot's pivot: Rigify makes no DEF- bone of it
+        bone.select = not bone.name.startswith("heel.02")
+    return metarig, body
+
+
+def joint_errors(metarig, pairs, artist, diagonal):
+    """{metarig bone: distance of its joint to the artist's, in % of the diagonal}"""
+    ends = bs.world_ends(metarig)
+    return {bone: 100 * float(np.linalg.norm(ends[bone][0 if end == "head" else 1] - artist[pairs[(bone, end)]]))
+            / diagonal for bone, end in pairs}
+
+
+def main():
+    arguments = parse_arguments()
+    out = pathlib.Path(bpy.app.tempdir or "/tmp") / "metarig_cases"
+    addon = demo.load_addon(arguments.build_dir.resolve(), out)
+    graphcvt = addon.engine.load()
+    FitOptions = addon.core.options.FitOptions
+    options = FitOptions(bones="SELECTED", group_prefix="DEF-", bind=False,
+                         **option_values(arguments.set, FitOptions))
+    addon_utils.enable("rigify", default_set=True)
+    names = arguments.names or sorted(p.stem for p in arguments.data.glob("*.obj"))
+    rows = []
+    for name in names:
+        joints = json.loads((arguments.data / f"{name}.json").read_text())["joints"]
+        by_name = {j["name"]: j for j in joints}
+        pairs = joint_map(by_name)
+        if pairs is None:
+            continue
+        artist = {(bone, end): np.array(by_name[bone][end]) for bone, end in pairs.values()}
+        left = np.subtract(by_name[pairs[("upper_arm.L", "head")][0]]["head"],
+                           by_name[pairs[("upper_arm.R", "head")][0]]["head"])
+        V, T = graphcvt.read_mesh(str(arguments.data / f"{name}.obj"))
+        diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
+        metarig, body = scene(V, T, left[:2])
+        start = float(np.mean(list(joint_errors(metarig, pairs, artist, diagonal).values())))
+        began = time.monotonic()
+        try:
+            _, line = addon.blender.pipeline.fit(bpy.context, metarig, [body], options)
+            error = None
+        except addon.core.errors.FitError as failure:
+            line, error = str(failure), str(failure)
+        seconds = time.monotonic() - began
+        errors = joint_errors(metarig, pairs, artist, diagonal)
+        end = float(np.mean(list(errors.values())))
+        rows.append({"character": name, "start_J": start, "J": end, "joints": errors, "seconds": seconds,
+                     "error": error})
+        if arguments.pictures:
+            arguments.pictures.mkdir(parents=True, exist_ok=True)
+            demo.picture(arguments.pictures / f"{name}.png", body, metarig,
+                         {b.name for b in metarig.data.bones if b.select}, f"{name}: J {start:.2f}% -> {end:.2f}%",
+                         {bone: (np.array(by_name[bone]["head"]), np.array(by_name[bone]["tail"]))
+                          for bone, _ in pairs.values()})
+        worst = ", ".join(f"{bone} {errors[bone]:.1f}" for bone in sorted(errors, key=errors.get)[-3:])
+        print(f"{name[-55:]:55s} {start:6.2f} -> {end:6.2f}  {seconds:5.1f}s  worst {worst}  ({line})", flush=True)
+    J = [r["J"] for r in rows]
+    print(f"options: {json.dumps({k: v for k, v in vars(options).items()})}")
+    within = np.mean([d < 5 for r in rows for d in r["joints"].values()])
+    print(f"{len(rows)} humans: mean J {np.mean([r['start_J'] for r in rows]):.2f}% -> {np.mean(J):.2f}%, median "
+          f"{np.median(J):.2f}%, J5 {100 * within:.1f}%, closer than the start {sum(r['J'] < r['start_J'] for r in rows)}, failures "
+          f"{sum(r['error'] is not None for r in rows)}, seconds {sum(r['seconds'] for r in rows):.1f}")
+    if arguments.json:
+        arguments.json.write_text(json.dumps(rows, indent=2))
+
+
+if __name__ == "__main__":
+    try:
+        main()
+    except SystemExit:
+        raise
+    except Exception as failure:
+        print(f"metarig_cases.py: error: {failure}", file=sys.stderr)
+        sys.exit(1)
+    sys.exit(0)

@@ -114,10 +114,11 @@ std::vector<CellMoments> centring_cells(const Domain& domain, const FitOptions& 
   return cells;
 }
 
-// Bones end inside the body: a joint the fit leaves outside the mesh (winding number 0) moves towards the centroid
-// of its nearest sample's cell, just past the point where that path enters the mesh (found by bisection).
-void move_joints_inside(const Domain& domain, const Segments& E, const Samples& samples, const FitOptions& options,
-                        const std::vector<bool>& is_fixed, Points& X) {
+// Bones end inside the body: a joint the fit leaves outside the mesh (winding number 0) moves to just inside the
+// nearest point of the surface, h/4 past it (or h/8, h/16 where the mesh is thinner there), or else towards the
+// centroid of its nearest sample's cell, just past the point where that path enters the mesh (found by bisection).
+void move_joints_inside(const Domain& domain, const Segments& E, const Samples& samples, double h,
+                        const FitOptions& options, const std::vector<bool>& is_fixed, Points& X) {
   const auto inside = [&](const Vec3& y) { return domain.tree->winding_number(domain.corners, y) != 0; };
   std::vector<int> outside;
   for (Eigen::Index j = 0; j < X.rows(); ++j)
@@ -125,7 +126,27 @@ void move_joints_inside(const Domain& domain, const Segments& E, const Samples& 
   if (outside.empty()) return;
   const Points P = sample_positions(X, E, samples);
   const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);
+  // Never onto a neighbour (both ends of a bone may share the nearest cell, or the nearest point): a bone must keep
+  // its length.
+  const auto onto_neighbour = [&](int j, const Vec3& moved) {
+    for (Eigen::Index e = 0; e < E.rows(); ++e)
+      if ((E(e, 0) == j || E(e, 1) == j) && (X.row(E(e, 0) == j ? E(e, 1) : E(e, 0)).transpose() - moved).norm() < 1e-3)
+        return true;
+    return false;
+  };
   for (int j : outside) {
+    const Vec3 from = X.row(j), nearest_point = domain.tree->closest_point(domain.corners, from);
+    const Vec3 inwards = (nearest_point - from).normalized();
+    bool moved = false;
+    for (double depth : {h / 4, h / 8, h / 16}) {
+      const Vec3 candidate = nearest_point + depth * inwards;
+      if (inwards.allFinite() && inside(candidate) && !onto_neighbour(j, candidate)) {
+        X.row(j) = candidate.transpose();
+        moved = true;
+        break;
+      }
+    }
+    if (moved) continue;
     int nearest = -1;
     for (std::size_t k = 0; k < samples.size(); ++k) {
       const int e = samples.edge[k];
@@ -134,18 +155,12 @@ void move_joints_inside(const Domain& domain, const Segments& E, const Samples& 
         nearest = static_cast<int>(k);
     }
     if (nearest < 0) continue;
-    const Vec3 from = X.row(j), to = cells[nearest].centroid_or(from);
+    const Vec3 to = cells[nearest].centroid_or(from);
     if (!inside(to)) continue;
     double out = 0, in = 1;  // the path from -> to is outside at `out` and inside at `in`
     for (int step = 0; step < 30; ++step) (inside(from + 0.5 * (out + in) * (to - from)) ? in : out) = 0.5 * (out + in);
-    // Never all the way to the centroid, which both ends of a bone may share, and never onto a neighbour: a bone
-    // must keep its length.
-    const Vec3 moved = from + std::min(0.98, in + 0.02) * (to - from);
-    bool onto_neighbour = false;
-    for (Eigen::Index e = 0; e < E.rows(); ++e)
-      if (E(e, 0) == j || E(e, 1) == j)
-        onto_neighbour = onto_neighbour || (X.row(E(e, 0) == j ? E(e, 1) : E(e, 0)).transpose() - moved).norm() < 1e-3;
-    if (!onto_neighbour) X.row(j) = moved.transpose();
+    const Vec3 past_entry = from + std::min(0.98, in + 0.02) * (to - from);  // never all the way to the centroid
+    if (!onto_neighbour(j, past_entry)) X.row(j) = past_entry.transpose();
   }
 }
 
@@ -360,7 +375,7 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
     }
   }
   samples = sample_graph(X, E, h);
-  if (domain.tree) move_joints_inside(domain, E, samples, options, is_fixed, X);
+  if (domain.tree) move_joints_inside(domain, E, samples, h, options, is_fixed, X);
   return X;
 }
 

@@ -8,6 +8,7 @@
 #include <tuple>
 #include <utility>
 
+#include "graphcvt/hole_filling.h"
 #include "graphcvt/soup_tree.h"
 
 namespace graphcvt {
@@ -21,38 +22,7 @@ double signed_volume(const Points& V, const Triangles& T) {
   return six_volume / 6.0;
 }
 
-bool is_closed(const Points& V, const Triangles& T) {
-  // One id per distinct position: sort the vertices lexicographically and number the runs of equal rows.
-  std::vector<int> order(V.rows());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return V(a, 0) < V(b, 0) ||
-           (V(a, 0) == V(b, 0) && (V(a, 1) < V(b, 1) || (V(a, 1) == V(b, 1) && V(a, 2) < V(b, 2))));
-  });
-  std::vector<int> id(V.rows());
-  int next = -1;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    if (i == 0 || V.row(order[i]) != V.row(order[i - 1])) ++next;
-    id[order[i]] = next;
-  }
-  // Each directed edge as (smaller id, larger id) with +1 or -1 for its direction; every group must sum to 0.
-  std::vector<std::pair<std::pair<int, int>, int>> edges;
-  edges.reserve(3 * T.rows());
-  for (Eigen::Index t = 0; t < T.rows(); ++t)
-    for (int c = 0; c < 3; ++c) {
-      const int a = id[T(t, c)], b = id[T(t, (c + 1) % 3)];
-      if (a != b) edges.push_back({{std::min(a, b), std::max(a, b)}, a < b ? 1 : -1});
-    }
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 0; i < edges.size();) {
-    int balance = 0;
-    std::size_t j = i;
-    for (; j < edges.size() && edges[j].first == edges[i].first; ++j) balance += edges[j].second;
-    if (balance != 0) return false;
-    i = j;
-  }
-  return true;
-}
+bool is_closed(const Points& V, const Triangles& T) { return unmatched_edges(V, T).empty(); }
 
 void validate_soup(const Points& V, const Triangles& T) {
   if (V.rows() == 0) throw std::invalid_argument("mesh has no vertices");
@@ -77,10 +47,18 @@ std::pair<Vec3, Vec3> soup_bounding_box(const Points& V, const Triangles& T) {
   return {lo, hi};
 }
 
-Domain prepare_domain(const Points& V, const Triangles& T, bool with_tree) {
-  validate_soup(V, T);
+Domain prepare_domain(const Points& V, const Triangles& soup, bool with_tree) {
+  validate_soup(V, soup);
   Domain domain;
-  std::tie(domain.bbox_min, domain.bbox_max) = soup_bounding_box(V, T);
+  std::tie(domain.bbox_min, domain.bbox_max) = soup_bounding_box(V, soup);
+  // The soup's holes closed (hole_filling.h): Omega is then the inside of a closed soup, whatever the method.
+  const HoleFill fill = fill_holes(V, soup);
+  Triangles T(soup.rows() + fill.triangles.rows(), 3);
+  T << soup, fill.triangles;
+  if (fill.holes > 0)
+    domain.warnings.push_back("mesh has " + std::to_string(fill.holes) + (fill.holes == 1 ? " hole" : " holes") + " (" +
+                              std::to_string(fill.edges) +
+                              " edges without a matching edge the other way); they were closed for its inside");
   const double diagonal = domain.bbox_diagonal();
   const double volume = signed_volume(V, T);
   if (!(std::abs(volume) > 1e-9 * diagonal * diagonal * diagonal))
@@ -100,7 +78,7 @@ Domain prepare_domain(const Points& V, const Triangles& T, bool with_tree) {
   }
   if (!with_tree) return domain;
   domain.indexed = true;
-  domain.closed = is_closed(V, T);
+  domain.closed = fill.holes == 0 || is_closed(V, T);  // closed by construction; checked again where it was filled
   if (domain.closed) domain.tree = std::make_shared<const SoupTree>(domain.corners);
   return domain;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "graphcvt/polygon_clip.h"
+#include "graphcvt/surface_distance.h"
 
 namespace graphcvt {
 
@@ -97,8 +98,12 @@ Facing faced_to_mesh(const Points& V, const Triangles& T, const Points& X, const
   const Vec3 lo = V.colwise().minCoeff(), hi = V.colwise().maxCoeff();
   // The mesh's left-right axis: its mirror plane as Mirror finds it, else a rougher one (a character posed a little
   // off its symmetry, as the Zombie's arms are, or with an uneven part, as the Peach's leaf, still faces one way).
-  auto plane = mirror_plane(V, T, 0.005 * (hi - lo).norm());
-  if (!plane) plane = mirror_plane(V, T, 0.02 * (hi - lo).norm(), 0.8);
+  const SurfaceDistance surface(V, T);  // one tree for both planes
+  const auto within = [&](double tolerance) {
+    return [&, tolerance](const Vec3& p) { return surface(p) <= tolerance; };
+  };
+  auto plane = mirror_plane(within(0.005 * (hi - lo).norm()), V, T);
+  if (!plane) plane = mirror_plane(within(0.02 * (hi - lo).norm()), V, T, 0.8);
   if (!plane || plane->axis == up || plane->axis == rig_left_right) return facing;
 
   // Which quarter turn: the one that points the toes along the feet, on the mesh's front-back axis.

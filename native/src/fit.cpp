@@ -15,6 +15,7 @@
 #include "graphcvt/joint_parametrisation.h"
 #include "graphcvt/mirror_symmetry.h"
 #include "graphcvt/observed_line_search.h"
+#include "graphcvt/soup_tree.h"
 #include "graphcvt/surface_heat.h"
 #include "graphcvt/vertex_labels.h"
 
@@ -258,7 +259,9 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const bool joints_moved = options.model == FitModel::centring || options.move_joints || options.align;
   if (options.mirror && joints_moved) {
     // In units of the diagonal: the mesh matches its image to 0.5%; mates lie within 8% of each other's image.
-    if (const auto plane = mirror_plane(unit_V, T, 0.005)) {
+    const auto near_surface = [&](const Vec3& p) { return domain.tree->near(domain.corners, p, 0.005); };
+    const auto plane = domain.tree ? mirror_plane(near_surface, unit_V, T) : mirror_plane(unit_V, T, 0.005);
+    if (plane) {
       const Points symmetric =
           symmetrised(joints, mirror_pairs(joints, bones, *plane, 0.08, options.mirror_pairs), *plane, is_fixed);
       Eigen::Index collapsed = -1;

@@ -47,20 +47,25 @@ bool equal_ignoring_case(const std::string& a, std::size_t at, const std::string
 
 std::optional<MirrorPlane> mirror_plane(const Points& V, const Triangles& T, double tolerance, double min_share,
                                         int probes) {
+  const SurfaceDistance distance(V, T);
+  if (distance.empty()) return std::nullopt;
+  return mirror_plane([&](const Vec3& p) { return distance(p) <= tolerance; }, V, T, min_share, probes);
+}
+
+std::optional<MirrorPlane> mirror_plane(const std::function<bool(const Vec3&)>& near_surface, const Points& V,
+                                        const Triangles& T, double min_share, int probes) {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (Eigen::Index t = 0; t < T.rows(); ++t)
     for (int c = 0; c < 3; ++c)
       lo = lo.cwiseMin(V.row(T(t, c)).transpose()), hi = hi.cwiseMax(V.row(T(t, c)).transpose());
-  const SurfaceDistance distance(V, T);
-  if (distance.empty() || V.rows() == 0) return std::nullopt;
+  if (V.rows() == 0) return std::nullopt;
   const Eigen::Index stride = std::max<Eigen::Index>(1, V.rows() / std::max(1, probes));
   std::optional<MirrorPlane> best;
   double best_share = 0;
   for (int axis = 0; axis < 3; ++axis) {
     const MirrorPlane plane{axis, 0.5 * (lo[axis] + hi[axis])};
     int probed = 0, matched = 0;
-    for (Eigen::Index i = 0; i < V.rows(); i += stride, ++probed)
-      matched += distance(plane.mirrored(V.row(i))) <= tolerance;
+    for (Eigen::Index i = 0; i < V.rows(); i += stride, ++probed) matched += near_surface(plane.mirrored(V.row(i)));
     const double share = static_cast<double>(matched) / probed;
     if (share >= min_share && share > best_share) best_share = share, best = plane;  // ties: the earlier axis
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace graphcvt {
@@ -202,6 +203,49 @@ int SoupTree::winding_number(const std::vector<double>& corners, const Vec3& y) 
     if (!grazing) return winding;
   }
   return 0;  // every direction grazed an edge: y lies on the soup itself, where w is not defined
+}
+
+template <typename Triangle>
+void SoupTree::triangles_within(const std::vector<double>& corners, const Vec3& y, double& reach,
+                                Triangle&& triangle) const {
+  std::vector<int> stack(1, 0);
+  while (!stack.empty()) {
+    const Node& node = nodes_[stack.back()];
+    stack.pop_back();
+    if ((node.lo - y).cwiseMax(y - node.hi).cwiseMax(0.0).squaredNorm() > reach) continue;  // the box is farther
+    if (node.left >= 0) {
+      stack.push_back(node.left);
+      stack.push_back(node.right);
+      continue;
+    }
+    for (int i = node.begin; i < node.end; ++i) {
+      const Kernel::Triangle_3 t(point(corner_point(corners, i, 0)), point(corner_point(corners, i, 1)),
+                                 point(corner_point(corners, i, 2)));
+      if (!t.is_degenerate() && triangle(t)) return;
+    }
+  }
+}
+
+Vec3 SoupTree::closest_point(const std::vector<double>& corners, const Vec3& y) const {
+  // Branch and bound: a node is opened only while its box is nearer than the best point so far.
+  const Kernel::Point_3 query = point(y);
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 closest = y;
+  triangles_within(corners, y, best, [&](const Kernel::Triangle_3& t) {
+    const Kernel::Point_3 q = Kernel::Construct_projected_point_3()(t, query);
+    const double d = CGAL::squared_distance(q, query);
+    if (d < best) best = d, closest = Vec3(q.x(), q.y(), q.z());
+    return false;
+  });
+  return closest;
+}
+
+bool SoupTree::near(const std::vector<double>& corners, const Vec3& y, double distance) const {
+  double reach = distance * distance;
+  bool found = false;
+  triangles_within(corners, y, reach,
+                   [&](const Kernel::Triangle_3& t) { return found = CGAL::squared_distance(point(y), t) <= reach; });
+  return found;
 }
 
 }  // namespace graphcvt

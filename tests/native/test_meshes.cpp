@@ -15,8 +15,6 @@
 
 namespace graphcvt::testing {
 
-namespace {
-
 Mesh from_lists(const std::vector<Vec3>& vertices, const std::vector<Eigen::Vector3i>& triangles) {
   Mesh mesh;
   mesh.V.resize(vertices.size(), 3);
@@ -25,8 +23,6 @@ Mesh from_lists(const std::vector<Vec3>& vertices, const std::vector<Eigen::Vect
   for (std::size_t t = 0; t < triangles.size(); ++t) mesh.T.row(t) = triangles[t].transpose();
   return mesh;
 }
-
-}  // namespace
 
 Mesh box(const Vec3& lo, const Vec3& hi) {
   std::vector<Vec3> v;

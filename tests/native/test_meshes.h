@@ -13,6 +13,9 @@ struct Mesh {
   Triangles T;
 };
 
+// A mesh from lists of points and corner indices.
+Mesh from_lists(const std::vector<Vec3>& vertices, const std::vector<Eigen::Vector3i>& triangles);
+
 // Axis-aligned box [lo, hi], outward faces; volume is the product of its sides.
 Mesh box(const Vec3& lo, const Vec3& hi);
 

@@ -3,9 +3,13 @@
 
 #include <cmath>
 
+#include "graphcvt/domain.h"
 #include "graphcvt/fit.h"
 #include "graphcvt/fit_bones.h"
+#include "graphcvt/mesh_io.h"
 #include "graphcvt/mirror_symmetry.h"
+#include "graphcvt/soup_tree.h"
+#include "graphcvt/surface_distance.h"
 #include "test_meshes.h"
 
 namespace graphcvt::testing {
@@ -51,6 +55,37 @@ Points t_joints() {
   Points X(5, 3);
   X << 0.01, 0, 0, -0.02, 0, 1, 0.015, 0.01, 1.5, 0.6, 0.02, 1.01, -0.62, -0.01, 0.98;
   return X;
+}
+
+// The fit asks "within this distance of the surface?" and "where is the nearest point?" of the domain's own tree
+// (SoupTree::near, SoupTree::closest_point), Facing asks CGAL's AABB tree (SurfaceDistance): the two agree at every
+// point and distance, and so do the planes they give.
+TEST(mirror_symmetry, the_domains_tree_and_cgals_agree_on_what_is_near_the_surface) {
+  const MeshFile human = read_mesh(std::string(GRAPHCVT_SOURCE_DIR) + "/tests/data/Male_Casual.obj");
+  for (const Mesh& mesh : {y_solid(2, 0.4), Mesh{human.V, human.T}}) {
+    const Domain domain = prepare_domain(mesh.V, mesh.T);
+    const SurfaceDistance distance(mesh.V, mesh.T);
+    const double diagonal = domain.bbox_diagonal();
+    const Points P = random_points(300, domain.bbox_min, domain.bbox_max, 11);
+    for (Eigen::Index i = 0; i < P.rows(); ++i)
+      EXPECT_NEAR((domain.tree->closest_point(domain.corners, P.row(i).transpose()) - P.row(i).transpose()).norm(),
+                  distance(P.row(i).transpose()), 1e-12 * diagonal);
+    for (const double reach : {0.001, 0.005, 0.02, 0.1}) {
+      int near = 0;
+      for (Eigen::Index i = 0; i < P.rows(); ++i) {
+        const bool by_tree = domain.tree->near(domain.corners, P.row(i).transpose(), reach * diagonal);
+        EXPECT_EQ(by_tree, distance(P.row(i).transpose()) <= reach * diagonal);
+        near += by_tree;
+      }
+      if (reach == 0.1) EXPECT_GT(near, 0);
+    }
+    const auto by_tree = mirror_plane(
+        [&](const Vec3& p) { return domain.tree->near(domain.corners, p, 0.005 * diagonal); }, mesh.V, mesh.T);
+    const auto by_cgal = mirror_plane(mesh.V, mesh.T, 0.005 * diagonal);
+    ASSERT_EQ(by_tree.has_value(), by_cgal.has_value());
+    ASSERT_TRUE(by_tree.has_value());
+    EXPECT_EQ(by_tree->axis, by_cgal->axis);
+  }
 }
 
 TEST(mirror_symmetry, mirror_images_pair_and_the_result_is_exactly_symmetric) {

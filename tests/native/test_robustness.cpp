@@ -80,10 +80,12 @@ TEST(robustness, inward_soup_is_flipped_and_fits_the_same) {
   expect_robust(turned, "inward", 1e-9, 1e-6);
 }
 
-TEST(robustness, holes_keep_results_finite_and_close) {
-  // Removing one triangle in 40 leaves holes: the masses then add up to the signed volume of what is left only
-  // roughly (within 10%), and the fit stays near the clean one (Fig. 11).
-  expect_robust(with_holes(unshared(with_t_junctions(clean_solid())), 40), "holes", 0.1, 0.08);
+TEST(robustness, holes_give_the_same_cells_and_fit) {
+  // Removing one triangle in 40 leaves holes, which prepare_domain closes (hole_filling.h): each comes back as the
+  // triangle that was removed, so the volume and the fit are the clean mesh's (Fig. 11).
+  const Mesh holed = with_holes(unshared(with_t_junctions(clean_solid())), 40);
+  EXPECT_NEAR(prepare_domain(holed.V, holed.T).volume, prepare_domain(clean_solid().V, clean_solid().T).volume, 1e-12);
+  expect_robust(holed, "holes", 1e-9, 1e-3);
 }
 
 TEST(robustness, overlapping_components_are_counted_with_their_winding) {

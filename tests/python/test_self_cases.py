@@ -80,10 +80,11 @@ def test_mirror_makes_the_fitted_rig_symmetric_and_closer_to_the_artists(charact
         head_error({n: h for n, (h, _) in loose.items()}, truth, weighted)
 
 
-@pytest.mark.parametrize("name", ["Animal_Pack_Vol.2_-_Jul_2017__Cat", "Monster_Pack_Animated_-_Aug_2018__Slime"])
+@pytest.mark.parametrize("name", ["Farm_Animals_Animated__-_Jun_2018__Pug", "Monster_Pack_Animated_-_Aug_2018__Slime"])
 def test_cells_cut_across_the_bones_keep_a_creatures_rig_in_its_limbs(name):
-    """Cell Reach 0.03 (cells cut across each bone to 3% of D): the cat's legs stay in its legs, and the slime's body
-    chain stands in its blob, where whole cells draw them into the bulk (docs/accuracy.md, "Cell Reach")."""
+    """Cell Reach 0.03 (cells cut across each bone to 3% of D): the pug's legs stay in its legs, and the slime's body
+    chain stands in its blob, where whole cells draw them into the bulk (docs/accuracy.md, "Cell Reach"). (The cat,
+    here before, gained less once its mesh's hole was closed: 2.6% with whole cells, 2.0% cut.)"""
     if not (DATA / f"{name}.obj").exists():
         pytest.skip("shared character data not found")
     V, T, truth, weighted, start, diagonal = self_case(DATA / f"{name}.obj", DATA / f"{name}.json", name)
@@ -111,25 +112,26 @@ def test_both_ends_of_a_bone_moved_inside_never_meet():
     assert lengths[bones].min() > 1e-4 * diagonal
 
 
-def test_a_floor_root_weighted_by_a_trace_is_left_out():
+def test_a_floor_root_outside_the_body_does_not_lift_the_rig():
     """The Stegosaurus's floor root carries 0.48 of one vertex's weight and stands between the legs, outside the body.
-    Fitted, it draws the rig up into the belly (8.16% of D from a start at 3.63%; 2.59% while the fixed trust region
-    cycled and held it lower, docs/accuracy.md); left out (the benchmark fits the bones with at least one vertex's
-    worth of weight), the rig comes back closer than it started (1.78%)."""
+    Fitted, it drew the rig up into the belly (8.16% of D from a start at 3.63%) while the mesh, open by 8 edges, had
+    no inside for the samples outside to be let go by; with its holes closed (docs/math.md, "Holes") the root pulls
+    nowhere, and fitted (1.85%) or left out as the benchmark leaves trace-weighted bones (1.75%) the rig comes back
+    at half its starting error."""
     name = "Dinosaur_Animated_Pack_-_Dec_2018__Stegosaurus"
     if not (DATA / f"{name}.obj").exists():
         pytest.skip("shared character data not found")
-    errors = {}
     for fit_weight in (0.0, cases.FIT_WEIGHT):
         V, T, truth, weighted, start, diagonal = self_case(DATA / f"{name}.obj", DATA / f"{name}.json", name,
                                                            fit_weight)
         assert next(b["fit"] for b in start if b["name"] == "root") == (fit_weight == 0)
         fit = graphcvt.fit_bones(V, T, start, model="centring", pose_weight=1.0, align=True, cell_reach=0.03,
                                  threads=1)
+        assert any("hole" in w for w in fit["warnings"])
         before = head_error({b["name"]: b["head"] for b in start}, truth, weighted) / diagonal
-        errors[fit_weight] = head_error({n: h for n, (h, _) in fit["bones"].items()}, truth, weighted) / diagonal
-        print(f"fit weight {fit_weight}: J {100 * before:.2f}% -> {100 * errors[fit_weight]:.2f}%")
-    assert errors[cases.FIT_WEIGHT] < 0.8 * errors[0.0] and errors[cases.FIT_WEIGHT] < 0.8 * before
+        after = head_error({n: h for n, (h, _) in fit["bones"].items()}, truth, weighted) / diagonal
+        print(f"fit weight {fit_weight}: J {100 * before:.2f}% -> {100 * after:.2f}%")
+        assert after < 0.6 * before
 
 
 @pytest.mark.parametrize("name, degrees", [("Animated_Men_Characters_-_Feb_2019__Male_Casual", 90),

@@ -12,10 +12,10 @@ namespace graphcvt {
 
 class SoupTree;
 
-// A triangle soup made ready for clipping: validated, faces turned outward, triangles flattened to corner
-// coordinates (9 doubles per triangle) so that the clippers read them without indirection.
+// A triangle soup made ready for clipping: validated, holes closed (hole_filling.h), faces turned outward, triangles
+// flattened to corner coordinates (9 doubles per triangle) so that the clippers read them without indirection.
 struct Domain {
-  std::vector<double> corners;  // #T*9: a0 a1 a2 b0 b1 b2 c0 c1 c2 per triangle, outward orientation
+  std::vector<double> corners;  // a0 a1 a2 b0 b1 b2 c0 c1 c2 per triangle, outward: the soup's, then its holes' fill
   double volume = 0;            // |Omega| = sum det(a,b,c)/6, positive
   bool flipped = false;         // the input faced inward and was turned outward
   Vec3 bbox_min, bbox_max;      // bounding box of the vertices that triangles use
@@ -28,7 +28,8 @@ struct Domain {
   double bbox_diagonal() const { return (bbox_max - bbox_min).norm(); }
 };
 
-// Checks the soup (finite coordinates, indices in range, at least one triangle) and computes |Omega|.
+// Checks the soup (finite coordinates, indices in range, at least one triangle), closes its holes (fill_holes; a
+// warning counts them) and computes |Omega|.
 // A soup whose signed volume is negative faces inward: it is flipped and a warning says so. A soup that encloses
 // about no volume (|vol| <= 1e-9 diag^3) is refused. Degenerate triangles are kept: they add nothing.
 // @param[in] V  #V by 3 vertex positions

@@ -4,6 +4,7 @@
 // nearest the fit in least squares, as Blender's X-Axis Mirror keeps a rig while it is edited.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,6 +31,9 @@ struct MirrorPlane {
 // (on a tie, the earlier axis: x first, as Blender mirrors).
 std::optional<MirrorPlane> mirror_plane(const Points& V, const Triangles& T, double tolerance, double min_share = 0.9,
                                         int probes = 2000);
+// The same with the test "within `tolerance` of a triangle" given, from a tree already built on the soup.
+std::optional<MirrorPlane> mirror_plane(const std::function<bool(const Vec3&)>& near_surface, const Points& V,
+                                        const Triangles& T, double min_share = 0.9, int probes = 2000);
 
 // The other side's name by Blender's rules (BLI_string_flip_side_name): a side letter L/R (l/r) after or before a
 // separator ". _ -" or a space at the name's end or start, else Left/Right (left/right, LEFT/RIGHT) anywhere; a

@@ -46,6 +46,12 @@ class SoupTree {
   // pieces overlap. The ray's direction is generic, and a ray that grazes an edge is cast again in another one.
   int winding_number(const std::vector<double>& corners, const Vec3& y) const;
 
+  // Whether some triangle (of non-zero area) lies within `distance` of y: Mirror's test, on the tree that is
+  // already there (a second tree over a million triangles, CGAL's, took 70 MB more).
+  bool near(const std::vector<double>& corners, const Vec3& y, double distance) const;
+  // The nearest point of the triangles (of non-zero area) to y; y itself if there is none.
+  Vec3 closest_point(const std::vector<double>& corners, const Vec3& y) const;
+
  private:
   struct Node {
     Vec3 lo, hi;
@@ -54,6 +60,10 @@ class SoupTree {
     MomentSums sums;
   };
   int build(const std::vector<double>& corners, int begin, int end);
+  // Calls `triangle(t)` (a CGAL Triangle_3) for each triangle of non-zero area in the leaves whose box lies within
+  // sqrt(reach) of y, which the call may lower; it stops where `triangle` returns true.
+  template <typename Triangle>
+  void triangles_within(const std::vector<double>& corners, const Vec3& y, double& reach, Triangle&& triangle) const;
   // Appends to `active` the planes among active[first, first + size) that the node's box straddles; false if the
   // box is wholly outside one of them.
   static bool straddled_planes(const Node& node, const std::vector<BisectorPlane>& planes, std::vector<int>& active,

@@ -1,4 +1,5 @@
-// Distance from a point to a triangle soup's surface: a CGAL AABB tree of its triangles, built once.
+// Distance from a point to a triangle soup's surface: a CGAL AABB tree of its triangles, built once. The tree reads
+// the triangles from the soup it was built on, which must outlive it.
 #pragma once
 
 #include <memory>
@@ -10,8 +11,6 @@ namespace graphcvt {
 
 class SurfaceDistance {
  public:
-  // @param corners  #T*9 triangle corners (Domain::corners); triangles of zero area are left out
-  explicit SurfaceDistance(const std::vector<double>& corners);
   SurfaceDistance(const Points& V, const Triangles& T);
   ~SurfaceDistance();
   SurfaceDistance(SurfaceDistance&&) noexcept;

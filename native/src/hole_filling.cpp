@@ -17,7 +17,7 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 // Above this many corners a loop is closed by a fan: CGAL's search can grow with the cube of the corners.
-constexpr std::size_t largest_triangulated_loop = 300;
+constexpr std::size_t largest_triangulated_loop = 100;
 
 // The loops of `edges`: each a list of corners c_0 .. c_n-1 with the edges c_k -> c_k+1 and c_n-1 -> c_0, and no
 // position twice. The walk along unused edges turns, where several leave a corner, the sharpest way back (so that
@@ -68,7 +68,7 @@ std::vector<std::vector<int>> edge_loops(const Points& V, const std::vector<std:
 std::vector<CGAL::Triple<int, int, int>> loop_patch(const Points& V, const std::vector<int>& loop) {
   std::vector<CGAL::Triple<int, int, int>> patch;
   const std::size_t n = loop.size();
-  if (n <= largest_triangulated_loop) {
+  if (n > 3 && n <= largest_triangulated_loop) {  // three corners have one triangle, the fan's
     std::vector<Kernel::Point_3> polyline;
     for (int v : loop) polyline.emplace_back(V(v, 0), V(v, 1), V(v, 2));
     CGAL::Polygon_mesh_processing::triangulate_hole_polyline(polyline, std::back_inserter(patch));

@@ -66,7 +66,7 @@ TEST(hole_filling, an_open_tube_gets_both_ends) {
 }
 
 TEST(hole_filling, a_large_hole_is_closed_by_a_fan) {
-  // 400 corners, more than CGAL's search is given: the fan from one corner is flat too.
+  // 400 corners, more than CGAL's search is given (100): the fan from one corner is flat too.
   const Mesh open =
       without(tessellated_box(Vec3(0, 0, 0), Vec3(1, 1, 1), 100), [](const Vec3& p) { return p.z() == 1; });
   EXPECT_EQ(fill_holes(open.V, open.T).edges, 400);

@@ -2,11 +2,11 @@
 //
 // A soup's edges without a matching edge running the other way (by position, as is_closed compares them) always
 // chain into closed loops: the boundary of a sum of triangles has as many such edges entering each vertex as
-// leaving it. Each loop is triangulated by CGAL's triangulate_hole_polyline (a fan from its first corner where
-// that gives nothing, e.g. the three collinear corners a T-junction leaves), oriented to run every loop edge the
-// other way. The soup with these triangles added is then closed: a missing triangle comes back as itself, a
-// T-junction's crack as a flat sliver, a flipped triangle as itself twice (which, summed with the flipped one,
-// is the triangle the right way round), and an open skirt gets a floor.
+// leaving it. Each loop is triangulated by CGAL's triangulate_hole_polyline (a fan from its first corner where that
+// gives nothing, e.g. collinear corners, and for loops of three or of more than 100 corners), oriented to run every
+// loop edge the other way. The soup with these triangles added is then closed: a missing triangle comes back as itself,
+// a T-junction's crack as a flat sliver, a flipped triangle as itself twice (which, summed with the flipped one, is the
+// triangle the right way round), and an open skirt gets a floor.
 #pragma once
 
 #include <utility>

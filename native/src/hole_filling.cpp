@@ -73,7 +73,7 @@ std::vector<CGAL::Triple<int, int, int>> loop_patch(const Points& V, const std::
     for (int v : loop) polyline.emplace_back(V(v, 0), V(v, 1), V(v, 2));
     CGAL::Polygon_mesh_processing::triangulate_hole_polyline(polyline, std::back_inserter(patch));
   }
-  if (patch.size() != n - 2) {  // nothing (collinear corners) or not a disc: a fan from the first corner
+  if (patch.size() != n - 2) {  // three corners, too many, or nothing from CGAL (collinear): a fan from the first
     patch.clear();
     for (std::size_t k = 1; k + 1 < n; ++k) patch.emplace_back(0, static_cast<int>(k + 1), static_cast<int>(k));
     return patch;

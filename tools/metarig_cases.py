@@ -30,32 +30,6 @@ import blender_scene as bs  # noqa: E402
 sys.path.insert(0, str(REPO / "tools"))
 import demo  # noqa: E402
 
-# metarig joint (bone, end) -> the artist's joint (bone, end), for the two namings of the data's human rigs
-SIDES = {"L": ("L", "Left"), "R": ("R", "Right")}
-
-
-def joint_map(names):
-    """{(metarig bone, 'head'|'tail'): (artist bone, 'head'|'tail')} for a rig whose bone names are `names`, or
-    None when the rig lacks one of the joints."""
-    pairs = {}
-    for side, (dot, word) in SIDES.items():
-        quaternius = {"upper_arm": ("UpperArm." + dot, "head"), "forearm": ("LowerArm." + dot, "head"),
-                      "hand": ("Palm." + dot, "head"), "thigh": ("UpperLeg." + dot, "head"),
-                      "shin": ("LowerLeg." + dot, "head"), "foot": ("LowerLeg." + dot, "tail")}
-        mixamo = {"upper_arm": (word + "Arm", "head"), "forearm": (word + "ForeArm", "head"),
-                  "hand": (word + "Hand", "head"), "thigh": (word + "UpLeg", "head"),
-                  "shin": (word + "Leg", "head"), "foot": (word + "Foot", "head")}
-        chosen = next((m for m in (quaternius, mixamo) if all(bone in names for bone, _ in m.values())), None)
-        if chosen is None:
-            return None
-        pairs.update({(f"{bone}.{side}", "head"): artist for bone, artist in chosen.items()})
-    if not {"Neck", "Head"} <= set(names):
-        return None
-    pairs[("spine.004", "head")] = ("Neck", "head")
-    pairs[("spine.006", "head")] = ("Head", "head")
-    return pairs
-
-
 def parse_arguments():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
     parser = argparse.ArgumentParser(prog="metarig_cases.py")
@@ -129,7 +103,7 @@ def main():
     for name in names:
         joints = json.loads((arguments.data / f"{name}.json").read_text())["joints"]
         by_name = {j["name"]: j for j in joints}
-        pairs = joint_map(by_name)
+        pairs = bs.metarig_joint_map(by_name)
         if pairs is None:
             continue
         artist = {(bone, end): np.array(by_name[bone][end]) for bone, end in pairs.values()}

@@ -143,6 +143,30 @@ def human_with_metarig(path):
     return metarig, body
 
 
+def metarig_joint_map(names):
+    """Rigify's basic human metarig's joints against a human rig's, for the two namings of shared/data's rigs (the
+    Quaternius UpperArm.L ..., the Mixamo-like LeftArm ...): {(metarig bone, 'head'|'tail'): (rig bone,
+    'head'|'tail')} for both sides' shoulder, elbow, wrist, hip, knee and ankle, the neck's base and the head's;
+    None when the rig whose bone names are `names` lacks one of them."""
+    pairs = {}
+    for side, dot, word in (("L", "L", "Left"), ("R", "R", "Right")):
+        quaternius = {"upper_arm": ("UpperArm." + dot, "head"), "forearm": ("LowerArm." + dot, "head"),
+                      "hand": ("Palm." + dot, "head"), "thigh": ("UpperLeg." + dot, "head"),
+                      "shin": ("LowerLeg." + dot, "head"), "foot": ("LowerLeg." + dot, "tail")}
+        mixamo = {"upper_arm": (word + "Arm", "head"), "forearm": (word + "ForeArm", "head"),
+                  "hand": (word + "Hand", "head"), "thigh": (word + "UpLeg", "head"),
+                  "shin": (word + "Leg", "head"), "foot": (word + "Foot", "head")}
+        chosen = next((m for m in (quaternius, mixamo) if all(bone in names for bone, _ in m.values())), None)
+        if chosen is None:
+            return None
+        pairs.update({(f"{bone}.{side}", "head"): artist for bone, artist in chosen.items()})
+    if not {"Neck", "Head"} <= set(names):
+        return None
+    pairs[("spine.004", "head")] = ("Neck", "head")
+    pairs[("spine.006", "head")] = ("Head", "head")
+    return pairs
+
+
 def winding_numbers(points, V, T):
     """Generalised winding number of a closed triangle soup at each point (1 inside, 0 outside)."""
     a = V[T[:, 0]][None] - points[:, None]

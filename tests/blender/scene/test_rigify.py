@@ -70,6 +70,35 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
     assert {"DEF-spine", "DEF-upper_arm.L", "DEF-thigh.R"} <= holding
 
 
+def test_metarig_joints_come_to_the_artists(empty_scene):
+    """The bundled human's own rig is the ground truth: the metarig's 14 joints that it has too (shoulders, elbows,
+    wrists, hips, knees, ankles, the neck's base, the head's; bs.metarig_joint_map) start 4.0% of the bbox diagonal
+    from the artist's as human_with_metarig stands the metarig, and the add-on's defaults bring them to 2.1%
+    (docs/accuracy.md, "Metarig cases", where the hips' 6% is a convention: Rigify's thigh starts in the pelvis)."""
+    armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
+    artist_ends = bs.world_ends(armature)
+    for obj in [armature, *meshes]:
+        bpy.data.objects.remove(obj)
+    pairs = bs.metarig_joint_map(set(artist_ends))
+    assert pairs is not None
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
+    low, high = bs.bbox(bs.world_vertices([body])[0])
+    diagonal = np.linalg.norm(high - low)
+
+    def error():
+        ends = bs.world_ends(metarig)
+        index = {"head": 0, "tail": 1}
+        return np.mean([np.linalg.norm(ends[bone][index[end]] - artist_ends[theirs][index[their_end]])
+                        for (bone, end), (theirs, their_end) in pairs.items()]) / diagonal
+
+    before = error()
+    bs.select([body, metarig], metarig)
+    assert bpy.ops.object.cvt_fit_armature(bones='SELECTED', group_prefix="DEF-", bind=False) == {"FINISHED"}
+    after = error()
+    print(f"metarig joints: {100 * before:.2f}% -> {100 * after:.2f}% of the diagonal")
+    assert after < 0.6 * before and after < 0.025
+
+
 def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene):
     """The bundled human turned a quarter about Z faces +X, and the metarig still faces -Y, its left-right axis along
     the body's front-back one. Align First turns it a quarter (docs/math.md, "Facing"), the way its toes point where

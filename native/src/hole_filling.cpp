@@ -106,7 +106,10 @@ std::vector<int> position_ids(const Points& V) {
 }
 
 std::vector<std::pair<int, int>> unmatched_edges(const Points& V, const Triangles& T) {
-  const std::vector<int> id = position_ids(V);
+  return unmatched_edges(position_ids(V), T);
+}
+
+std::vector<std::pair<int, int>> unmatched_edges(const std::vector<int>& id, const Triangles& T) {
   // Each directed edge, t * 3 + c for corner c of triangle t to the next, under the key of its pair of ids (the
   // smaller first); 16 bytes an edge, sorted in place (a million triangles: 48 MB).
   struct Edge {
@@ -144,10 +147,11 @@ std::vector<std::pair<int, int>> unmatched_edges(const Points& V, const Triangle
 
 HoleFill fill_holes(const Points& V, const Triangles& T) {
   HoleFill fill;
-  const std::vector<std::pair<int, int>> edges = unmatched_edges(V, T);
+  const std::vector<int> id = position_ids(V);
+  const std::vector<std::pair<int, int>> edges = unmatched_edges(id, T);
   fill.edges = static_cast<int>(edges.size());
   if (edges.empty()) return fill;
-  const std::vector<std::vector<int>> loops = edge_loops(V, edges, position_ids(V));
+  const std::vector<std::vector<int>> loops = edge_loops(V, edges, id);
   fill.holes = static_cast<int>(loops.size());
   std::vector<Eigen::Vector3i> triangles;
   for (const std::vector<int>& loop : loops)

@@ -28,6 +28,8 @@ std::vector<int> position_ids(const Points& V);
 // The soup's directed edges (a, b) without a matching (b, a), as vertex indices, one per missing match; edges whose
 // ends share a position are ignored.
 std::vector<std::pair<int, int>> unmatched_edges(const Points& V, const Triangles& T);
+// The same with the position ids of V given.
+std::vector<std::pair<int, int>> unmatched_edges(const std::vector<int>& id, const Triangles& T);
 
 // @param[in] V, T  a valid soup (validate_soup)
 HoleFill fill_holes(const Points& V, const Triangles& T);

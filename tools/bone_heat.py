@@ -12,7 +12,6 @@ weight. Ours: the vertex groups graphcvt.fit_bones gives the artist's own bones 
 every weighted bone fitted, no joint moved), both the segmentation the fit returns (heat: bone heat over the welded
 surface, surface_heat.h, and joint caps, joint_caps.h) and the paper's cells (each vertex to the bone of its nearest
 sample; samples every 0.02 of the diagonal)."""
-import argparse
 import json
 import pathlib
 import sys
@@ -23,16 +22,11 @@ import numpy as np
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tools"))
+from blender_tool_arguments import character_tool_parser, parse_after_dashes  # noqa: E402
 
 
 def parse_arguments():
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    parser = argparse.ArgumentParser(prog="bone_heat.py")
-    parser.add_argument("--build-dir", type=pathlib.Path, default=REPO / "build")
-    parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
-    parser.add_argument("--json", type=pathlib.Path)
-    parser.add_argument("names", nargs="*")
-    return parser.parse_args(argv)
+    return parse_after_dashes(character_tool_parser("bone_heat.py"))
 
 
 def build_scene(V, T, joints, weighted):

@@ -12,7 +12,6 @@ user would set it up, then fitted by the add-on's pipeline with core.options.Fit
 --set: e.g. --set pose_weight=1 --set align=true) on the bones that become DEF- bones. J = mean distance of the 14
 joints (both sides' shoulder, elbow, wrist, hip, knee, ankle; the neck's base and the head's) to the artist's, in %
 of the mesh's bbox diagonal, before and after the fit."""
-import argparse
 import json
 import math
 import pathlib
@@ -29,18 +28,14 @@ import blender_scene as bs  # noqa: E402
 
 sys.path.insert(0, str(REPO / "tools"))
 import demo  # noqa: E402
+from blender_tool_arguments import character_tool_parser, parse_after_dashes  # noqa: E402
 
 def parse_arguments():
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    parser = argparse.ArgumentParser(prog="metarig_cases.py")
-    parser.add_argument("--build-dir", type=pathlib.Path, default=REPO / "build")
-    parser.add_argument("--data", type=pathlib.Path, default=REPO.parent / "shared" / "data" / "quaternius")
+    parser = character_tool_parser("metarig_cases.py")
     parser.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE",
                         help="a core.options.FitOptions field and its value (JSON, or a bare string)")
-    parser.add_argument("--json", type=pathlib.Path)
     parser.add_argument("--pictures", type=pathlib.Path, help="a folder for one picture per character (demo.py's)")
-    parser.add_argument("names", nargs="*")
-    return parser.parse_args(argv)
+    return parse_after_dashes(parser)
 
 
 def option_values(settings, FitOptions):

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Pictures of docs/accuracy.md ("Pictures"): the self case of tools/accuracy_self_cases.py (the artist's rig, hung,
-scaled 0.85 and every bone end moved by 2% of the bbox diagonal D, seeded by the name) fitted back by the centring fit
+scaled 0.85 and every joint moved by 2% of the bbox diagonal D, seeded by the name) fitted back by the centring fit
 with Keep Pose 1, Align First, Mirror and Cell Reach 0.03 (helper bones left out), for a human, a quadruped and a
 bird (fits_good.png) and for three characters that still go wrong (fits_bad.png). Per character a front (x, z) and a side (y, z) view: the mesh's vertices coloured by
 the fitted segmentation, the artist's weight-carrying bones in black, the start in blue, the fit in red. The titles

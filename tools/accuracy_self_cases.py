@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Self and cross cases of docs/accuracy.md. Self: each character's own rig, scaled 0.85 about its bbox centre and
-every bone end moved by 2% of the bbox diagonal D (seeded by the character's name), fitted back. Cross (--cross):
-the rig of the next character (in name order) that shares the skeleton, mapped by the per-axis affine map between
-the two meshes' bounding boxes. J = mean distance of the weight-carrying bones' heads to the artist's, in % of D,
-before and after; J5 = share of them within 5% of D; S = share of vertices whose bone is the artist's heaviest, for
-the fitted skeleton, the starting one and the artist's own (the segmentation as the fit returns it, unmoved).
+every joint (where bone ends meet) moved by 2% of the bbox diagonal D (seeded by the character's name), fitted
+back. Cross (--cross): the rig of the next character (in name order) that shares the skeleton, mapped by the
+per-axis affine map between the two meshes' bounding boxes. J = mean distance of the weight-carrying bones' heads to
+the artist's, in % of D, before and after; J5 = share of them within 5% of D; S = share of vertices whose bone is the
+artist's heaviest, for the fitted skeleton, the starting one and the artist's own (the segmentation as the fit
+returns it, unmoved).
 
     /usr/bin/python3 tools/accuracy_self_cases.py [--cross] [--model paper|centring] [--pose-weight W]
                                                   [--align] [--no-mirror] [--cell-reach R] [--fit-weight W]
@@ -68,16 +69,21 @@ def hang_floating_bones(bones):
 
 
 def perturbed(bones, V, rng):
+    """Scaled 0.85 about the bbox centre and every joint moved by 2% of D. A joint is a position where bone ends meet
+    (within 1e-6 of D, as the fit's graph joins them): a child's head at its parent's tail moves with it, glued or
+    not, so the start has the artist's joints and no gaps the artist did not draw."""
     lo, hi = V.min(0), V.max(0)
     centre, diagonal = (lo + hi) / 2, np.linalg.norm(hi - lo)
-    moved = {}
+    joints = []  # (the artist's position, where it moves), in the order the bone ends first reach them
     for b in bones:
         for end in ("head", "tail"):
-            jitter = rng.normal(size=3)
-            b[end] = list(centre + 0.85 * (np.array(b[end]) - centre) + 0.02 * diagonal * jitter / np.linalg.norm(jitter))
-        if b["connected"] and b["parent"] in moved:
-            b["head"] = moved[b["parent"]]["tail"]
-        moved[b["name"]] = b
+            at = np.array(b[end], dtype=float)
+            moved = next((to for p, to in joints if np.linalg.norm(p - at) <= 1e-6 * diagonal), None)
+            if moved is None:
+                jitter = rng.normal(size=3)
+                moved = centre + 0.85 * (at - centre) + 0.02 * diagonal * jitter / np.linalg.norm(jitter)
+                joints.append((at, moved))
+            b[end] = list(moved)
 
 
 def skeleton_signature(path):

@@ -25,6 +25,7 @@ add_library(graphcvt SHARED
   src/vertex_labels.cpp
   src/surface_heat.cpp
   src/joint_caps.cpp
+  src/attached_pieces.cpp
   src/skeleton.cpp
   src/fit_bones.cpp
   src/mesh_io.cpp

@@ -16,6 +16,7 @@ add_executable(graphcvt_tests
   native/test_mirror_symmetry.cpp
   native/test_facing.cpp
   native/test_joint_caps.cpp
+  native/test_attached_pieces.cpp
   native/test_robustness.cpp
   native/test_bad_input.cpp
   native/test_skeleton.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "graphcvt/attached_pieces.h"
 #include "graphcvt/domain.h"
 #include "graphcvt/facing.h"
 #include "graphcvt/joint_caps.h"
@@ -125,11 +126,23 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
     joint.largest_cap = std::min(joint.largest_cap, length);
   }
   const std::vector<int> cap_owner = joint_cap_owners(V, T, cap_joints);
-  for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i) {
-    if (cap_owner[i] < 0) continue;
+  const auto give_wholly = [&](Eigen::Index i, int group) {
     by_group.segment.row(i).setConstant(-1), by_group.weight.row(i).setZero();
-    by_group.segment(i, 0) = result.vertex_labels[i] = cap_owner[i], by_group.weight(i, 0) = 1;
-  }
+    by_group.segment(i, 0) = result.vertex_labels[i] = group, by_group.weight(i, 0) = 1;
+  };
+  for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i)
+    if (cap_owner[i] >= 0) give_wholly(i, cap_owner[i]);
+
+  // A piece attached to another's surface (attached_pieces.h) goes wholly to the group of the surface under it.
+  Segments labelling(static_cast<Eigen::Index>(result.graph.segments.rows()), 2);
+  Eigen::Index n = 0;
+  for (Eigen::Index e = 0; e < result.graph.segments.rows(); ++e)
+    if (!result.graph.segment_is_link[e]) labelling.row(n++) = result.graph.segments.row(e);
+  labelling.conservativeResize(n, 2);
+  if (result.fit.cancelled) return result;  // no segmentation to take labels from
+  const std::vector<int> attached = attached_piece_labels(V, T, joints, labelling, result.vertex_labels);
+  for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i)
+    if (attached[i] >= 0 && cap_owner[i] < 0) give_wholly(i, attached[i]);
   return result;
 }
 

@@ -28,7 +28,7 @@ using Traits = CGAL::Search_traits_adapter<PointAndVertex, CGAL::Nth_of_tuple_pr
 using NearestFirst = CGAL::Orthogonal_incremental_neighbor_search<Traits>;
 using Tree = NearestFirst::Tree;
 
-constexpr int samples_per_piece = 32;
+constexpr int samples_per_piece = 64;
 // Vertices visited, nearest first, before a search gives up: a vertex deep in a large piece has no other piece
 // near it, which is all the tests below ask.
 constexpr int search_limit = 256;
@@ -88,7 +88,7 @@ std::vector<int> attached_piece_labels(const Points& V, const Triangles& T, cons
   }
   if (pieces.size() < 2) return result;
   for (Piece& p : pieces) {
-    const std::size_t n = p.vertices.size(), step = std::max<std::size_t>(1, n / samples_per_piece);
+    const std::size_t n = p.vertices.size(), step = (n + samples_per_piece - 1) / samples_per_piece;
     for (std::size_t k = 0; k < n; k += step) p.sampled.push_back(p.vertices[k]);
   }
   std::vector<Point> points;

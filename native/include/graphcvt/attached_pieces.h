@@ -12,7 +12,7 @@
 namespace graphcvt {
 
 // Per vertex of V, the label its piece takes from the surface under it, or -1 where its piece is not attached.
-// A piece (surface_pieces) is attached when, over up to 32 of its vertices, the median distance to the nearest
+// A piece (surface_pieces) is attached when, over up to 64 of its vertices, the median distance to the nearest
 // vertex of another piece (among the 256 nearest vertices; farther counts as none) is less than half the median
 // distance to the nearest segment of E, and that distance is more than half the piece's bbox diagonal (the segment
 // runs outside the piece). It takes the label (`labels`, per vertex) most of those vertices' nearest vertices on

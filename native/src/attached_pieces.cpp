@@ -1,7 +1,7 @@
 #include "graphcvt/attached_pieces.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Orthogonal_incremental_neighbor_search.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/property_map.h>
@@ -25,18 +25,16 @@ using Point = Kernel::Point_3;
 using PointAndVertex = boost::tuple<Point, int>;
 using Traits = CGAL::Search_traits_adapter<PointAndVertex, CGAL::Nth_of_tuple_property_map<0, PointAndVertex>,
                                            CGAL::Search_traits_3<Kernel>>;
-using NearestFirst = CGAL::Orthogonal_incremental_neighbor_search<Traits>;
-using Tree = NearestFirst::Tree;
+using NearestSearch = CGAL::Orthogonal_k_neighbor_search<Traits>;
+using Tree = NearestSearch::Tree;
 
 constexpr int samples_per_piece = 64;
-// Vertices visited, nearest first, before a search gives up: a vertex deep in a large piece has no other piece
-// near it, which is all the tests below ask.
-constexpr int search_limit = 256;
 
 struct Piece {
   std::vector<int> vertices, sampled;  // sampled: up to samples_per_piece of them, spread over the list
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  bool attached = false;
+  double to_segments = 0;  // the median distance of the sampled vertices to the nearest segment
+  bool holds_a_segment() const { return !(to_segments > 0.5 * (hi - lo).norm()); }
 };
 
 double median(std::vector<double> values) {
@@ -54,17 +52,6 @@ double distance_to_segments(const Vec3& p, const Points& X, const Segments& E) {
   return best;
 }
 
-// The nearest vertex to vertex i whose piece `counts` accepts: (distance, vertex), or (inf, -1) if none is among
-// the search_limit nearest.
-template <class Counts>
-std::pair<double, int> nearest_accepted(const Tree& tree, const Points& V, int i, const Counts& counts) {
-  NearestFirst search(tree, Point(V(i, 0), V(i, 1), V(i, 2)));
-  int visited = 0;
-  for (auto it = search.begin(); it != search.end() && visited < search_limit; ++it, ++visited)
-    if (const int j = boost::get<1>(it->first); counts(j)) return {std::sqrt(it->second), j};
-  return {std::numeric_limits<double>::infinity(), -1};
-}
-
 }  // namespace
 
 std::vector<int> attached_piece_labels(const Points& V, const Triangles& T, const Points& X, const Segments& E,
@@ -77,44 +64,46 @@ std::vector<int> attached_piece_labels(const Points& V, const Triangles& T, cons
   const std::vector<int> piece_of = surface_pieces(V, T);
   std::map<int, std::size_t> index;
   std::vector<Piece> pieces;
-  std::vector<int> piece(V.rows());  // per vertex, its index into `pieces`
   for (Eigen::Index i = 0; i < V.rows(); ++i) {
     const auto [it, added] = index.emplace(piece_of[i], pieces.size());
     if (added) pieces.emplace_back();
-    piece[i] = static_cast<int>(it->second);
     Piece& p = pieces[it->second];
     p.vertices.push_back(static_cast<int>(i));
     p.lo = p.lo.cwiseMin(V.row(i).transpose()), p.hi = p.hi.cwiseMax(V.row(i).transpose());
   }
   if (pieces.size() < 2) return result;
+
+  // The hosts: the pieces a segment runs through, their vertices in one tree.
+  std::vector<Point> points;
+  std::vector<int> host_vertices;
   for (Piece& p : pieces) {
     const std::size_t n = p.vertices.size(), step = (n + samples_per_piece - 1) / samples_per_piece;
-    for (std::size_t k = 0; k < n; k += step) p.sampled.push_back(p.vertices[k]);
+    std::vector<double> distances;
+    for (std::size_t k = 0; k < n; k += step) {
+      p.sampled.push_back(p.vertices[k]);
+      distances.push_back(distance_to_segments(V.row(p.vertices[k]).transpose(), X, E));
+    }
+    p.to_segments = median(distances);
+    if (!p.holds_a_segment()) continue;
+    for (int i : p.vertices) points.emplace_back(V(i, 0), V(i, 1), V(i, 2)), host_vertices.push_back(i);
   }
-  std::vector<Point> points;
-  std::vector<int> ids(V.rows());
-  for (Eigen::Index i = 0; i < V.rows(); ++i)
-    points.emplace_back(V(i, 0), V(i, 1), V(i, 2)), ids[i] = static_cast<int>(i);
-  const Tree tree(boost::make_zip_iterator(boost::make_tuple(points.begin(), ids.begin())),
-                  boost::make_zip_iterator(boost::make_tuple(points.end(), ids.end())));
+  if (host_vertices.empty()) return result;
+  const Tree hosts(boost::make_zip_iterator(boost::make_tuple(points.begin(), host_vertices.begin())),
+                   boost::make_zip_iterator(boost::make_tuple(points.end(), host_vertices.end())));
 
-  for (std::size_t p = 0; p < pieces.size(); ++p) {
-    std::vector<double> to_segments, to_others;
-    for (int i : pieces[p].sampled) to_segments.push_back(distance_to_segments(V.row(i).transpose(), X, E));
-    const double segment = median(to_segments);
-    if (!(segment > 0.5 * (pieces[p].hi - pieces[p].lo).norm())) continue;  // a segment runs through it
-    for (int i : pieces[p].sampled)
-      to_others.push_back(nearest_accepted(tree, V, i, [&](int j) { return piece[j] != static_cast<int>(p); }).first);
-    pieces[p].attached = median(to_others) < 0.5 * segment;
-  }
+  // Each other piece: attached when it lies nearer a host's surface than half its distance to the segments; then
+  // the host label most of its sampled vertices are nearest to.
   for (const Piece& p : pieces) {
-    if (!p.attached) continue;
+    if (p.holds_a_segment()) continue;
+    std::vector<double> to_hosts;
     std::map<int, int> votes;
     for (int i : p.sampled) {
-      const int host = nearest_accepted(tree, V, i, [&](int j) { return !pieces[piece[j]].attached; }).second;
-      if (host >= 0 && labels[host] >= 0) ++votes[labels[host]];
+      const NearestSearch search(hosts, Point(V(i, 0), V(i, 1), V(i, 2)), 1);
+      const auto& [nearest, squared_distance] = *search.begin();
+      to_hosts.push_back(std::sqrt(squared_distance));
+      if (const int label = labels[boost::get<1>(nearest)]; label >= 0) ++votes[label];
     }
-    if (votes.empty()) continue;
+    if (!(median(to_hosts) < 0.5 * p.to_segments) || votes.empty()) continue;
     const int label = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) {
                         return a.second < b.second;
                       })->first;

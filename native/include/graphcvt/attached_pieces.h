@@ -12,11 +12,11 @@
 namespace graphcvt {
 
 // Per vertex of V, the label its piece takes from the surface under it, or -1 where its piece is not attached.
-// A piece (surface_pieces) is attached when, over up to 64 of its vertices, the median distance to the nearest
-// vertex of another piece (among the 256 nearest vertices; farther counts as none) is less than half the median
-// distance to the nearest segment of E, and that distance is more than half the piece's bbox diagonal (the segment
-// runs outside the piece). It takes the label (`labels`, per vertex) most of those vertices' nearest vertices on
-// the pieces that are not attached have. One piece, or no segment: all -1.
+// Over up to 64 vertices of a piece (surface_pieces) spread over it, s is the median distance to the nearest
+// segment of E. A piece with s at most half its bbox diagonal holds a segment (one runs through it, or near) and
+// is a host. Another piece is attached when the median distance of those vertices to the nearest vertex of a host
+// is less than s / 2 (it lies on a host's surface more than around a segment), and takes the label (`labels`, per
+// vertex) most of those nearest host vertices have. One piece, no host, or no segment: all -1.
 // @throws std::invalid_argument if `labels` does not have one label per vertex
 std::vector<int> attached_piece_labels(const Points& V, const Triangles& T, const Points& X, const Segments& E,
                                        const std::vector<int>& labels);

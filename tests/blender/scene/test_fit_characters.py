@@ -119,3 +119,43 @@ def test_a_helper_weighted_by_a_trace_is_not_fitted(empty_scene, addon):
                                           addon.core.options.FitOptions(pose_weight=1.0))
     assert "floor_root" not in entry["fitted_bones"] and len(entry["fitted_bones"]) > 5
     assert any("floor_root" in warning and "less than one vertex" in warning for warning in entry["warnings"])
+
+
+def loose_pieces(obj):
+    """Per vertex of a mesh object, its loose piece: vertices at the same position are one, edges join them."""
+    parent = list(range(len(obj.data.vertices)))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    at = {}
+    for v in obj.data.vertices:
+        parent[root(v.index)] = root(at.setdefault(tuple(round(c, 6) for c in v.co), v.index))
+    for edge in obj.data.edges:
+        parent[root(edge.vertices[0])] = root(edge.vertices[1])
+    return [root(i) for i in range(len(parent))]
+
+
+def test_detached_face_pieces_go_wholly_to_the_artists_head(empty_scene):
+    """Male_Casual's eyes and brows are six pieces of their own (10 to 42 vertices). Its artist gives them to the
+    Head; after fitting the displaced rig back, each is wholly in one group, weight 1, and that group is the Head
+    (docs/math.md, "Attached pieces": the heat alone had split them or given them to the Neck)."""
+    armature, meshes, _, _ = bs.displaced_character(bs.character("Male_Casual"))
+    body = meshes[0]
+    names = {group.index: group.name for group in body.vertex_groups}
+    artist = [names[max(v.groups, key=lambda g: g.weight).group] if v.groups else None for v in body.data.vertices]
+    pieces = loose_pieces(body)
+    small = [p for p in set(pieces) if pieces.count(p) <= 50]
+    assert len(small) == 6
+    bs.select(meshes + [armature], armature)
+    assert bpy.ops.object.cvt_fit_armature(**REFIT) == {'FINISHED'}
+    weights = bs.group_memberships(body)
+    groups = [group.name for group in body.vertex_groups]
+    for p in small:
+        members = [i for i, q in enumerate(pieces) if q == p]
+        assert {artist[i] for i in members} == {"Head"}
+        held = {groups[k] for i in members for k in np.nonzero(weights[i] > 0)[0]}
+        assert held == {"Head"}, (len(members), held)
+        assert np.allclose(weights[members].max(axis=1), 1, atol=1e-3)

@@ -134,12 +134,12 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
     if (cap_owner[i] >= 0) give_wholly(i, cap_owner[i]);
 
   // A piece attached to another's surface (attached_pieces.h) goes wholly to the group of the surface under it.
+  if (result.fit.cancelled) return result;  // no segmentation to take labels from
   Segments labelling(static_cast<Eigen::Index>(result.graph.segments.rows()), 2);
   Eigen::Index n = 0;
   for (Eigen::Index e = 0; e < result.graph.segments.rows(); ++e)
     if (!result.graph.segment_is_link[e]) labelling.row(n++) = result.graph.segments.row(e);
   labelling.conservativeResize(n, 2);
-  if (result.fit.cancelled) return result;  // no segmentation to take labels from
   const std::vector<int> attached = attached_piece_labels(V, T, joints, labelling, result.vertex_labels);
   for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i)
     if (attached[i] >= 0 && cap_owner[i] < 0) give_wholly(i, attached[i]);

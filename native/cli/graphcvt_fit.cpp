@@ -1,5 +1,5 @@
 // graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--cell-reach R]
-//              [--gamma G] [--h H] [--h-fraction F] [--method fast|pipeline|reference]
+//              [--align] [--gamma G] [--h H] [--h-fraction F] [--method fast|pipeline|reference]
 //              [--segmentation automatic|heat|cells] [--threads N] [--max-iterations N] [--no-links] [--no-mirror]
 // Fits the skeleton's bones into the mesh and writes the result document (docs/formats.md). Any failure: one line
 // on stderr and a non-zero exit code.
@@ -19,7 +19,7 @@ namespace {
 
 constexpr const char* usage =
     "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] "
-    "[--cell-reach R] [--gamma G] [--h H] [--h-fraction F]\n"
+    "[--cell-reach R] [--align] [--gamma G] [--h H] [--h-fraction F]\n"
     "                    [--method fast|pipeline|reference] [--segmentation automatic|heat|cells] [--threads N] "
     "[--max-iterations N] [--no-links] [--no-mirror]\n";
 
@@ -65,6 +65,8 @@ Arguments parse_arguments(int argc, char** argv) {
       args.options.cell_reach = parse_number(flag, value());
     else if (flag == "--pose-weight")
       args.options.pose_weight = parse_number(flag, value());
+    else if (flag == "--align")
+      args.options.align = true;
     else if (flag == "--gamma")
       args.options.gamma = parse_number(flag, value());
     else if (flag == "--h")

@@ -39,6 +39,33 @@ def test_no_mirror_leaves_the_fit_as_it_comes(cli, character, tmp_path):
     assert abs(left[0] + right[0]) > 1e-6  # the artist's rig is not exactly symmetric, nor is its fit
 
 
+def test_align_brings_a_small_rig_placed_off_centre_back(cli, character, tmp_path):
+    """--align moves the rig as a whole first: the artist's rig scaled 0.6 about the mesh's middle and lifted by a
+    tenth of the height comes back nearer its artist's joints with it than without it."""
+    mesh, skeleton = character
+    document = json.loads(skeleton.read_text())
+    low, high = np.array(document["stats"]["bbox_min"]), np.array(document["stats"]["bbox_max"])
+    middle, lift = (low + high) / 2, np.array([0, 0, 0.1 * (high[2] - low[2])])
+    artist = {j["name"]: np.array(j["head"]) for j in document["joints"]}
+    for j in document["joints"]:
+        for end in ("head", "tail"):
+            j[end] = list(middle + 0.6 * (np.array(j[end]) - middle) + lift)
+    moved = tmp_path / "moved.json"
+    moved.write_text(json.dumps(document))
+
+    def error(*flags):
+        out = tmp_path / "result.json"
+        r = run(cli, mesh, moved, "-o", out, "--model", "centring", "--pose-weight", "1", *flags)
+        assert r.returncode == 0, r.stderr
+        heads = {name: np.array(b["head"]) for name, b in json.loads(out.read_text())["bones"].items()}
+        return np.mean([np.linalg.norm(heads[name] - artist[name]) for name in artist]) / np.linalg.norm(high - low)
+
+    start = np.mean([np.linalg.norm(np.array(j["head"]) - artist[j["name"]]) for j in document["joints"]])
+    start /= np.linalg.norm(high - low)
+    aligned, unaligned = error("--align"), error()
+    assert aligned < 0.5 * unaligned and aligned < 0.3 * start, (start, aligned, unaligned)
+
+
 def test_reference_method_gives_the_same_first_energy(cli, character, tmp_path):
     mesh, skeleton = character
     for method in ("fast", "reference"):

@@ -1,7 +1,5 @@
 #include "graphcvt/clipped_cells.h"
 
-#include <omp.h>
-
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +7,7 @@
 #include "graphcvt/clip_local.h"
 #include "graphcvt/clip_reference.h"
 #include "graphcvt/voronoi_neighbours.h"
+#include "thread_count.h"
 
 namespace graphcvt {
 
@@ -65,12 +64,12 @@ std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, Cl
   std::vector<bool> site_wanted(site_count, wanted.empty());
   for (std::size_t i = 0; i < wanted.size(); ++i)
     if (wanted[i]) site_wanted[voronoi.site_of_point[i]] = true;
-  const int thread_count = threads > 0 ? threads : omp_get_max_threads();
+  const int threads_started = thread_count(threads);
 
   // Each cell is computed by one thread into its own slot and nothing is summed across threads, so the result
   // has the same bits for any thread count.
   std::string error;
-#pragma omp parallel num_threads(thread_count)
+#pragma omp parallel num_threads(threads_started)
   {
     FastClipScratch scratch;
     LocalClipScratch local_scratch;

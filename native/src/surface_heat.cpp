@@ -4,7 +4,6 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <omp.h>
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -16,6 +15,7 @@
 
 #include "graphcvt/domain.h"
 #include "graphcvt/graph.h"
+#include "thread_count.h"
 
 namespace graphcvt {
 
@@ -232,11 +232,11 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
   Tree tree(faces.begin(), faces.end());
   tree.build();
   std::vector<NearestSegments> sources(n);
-  const int thread_count = options.threads > 0 ? options.threads : omp_get_max_threads();
-#pragma omp parallel for num_threads(thread_count) schedule(dynamic, 256)
+  const int threads_started = thread_count(options.threads);
+#pragma omp parallel for num_threads(threads_started) schedule(dynamic, 256)
   for (int i = 0; i < n; ++i) sources[i] = nearest_segments(P.row(i), normal[i], X, E, labelling);
   std::vector<NearestSegments> seen = sources;
-#pragma omp parallel for num_threads(thread_count) schedule(dynamic, 64)
+#pragma omp parallel for num_threads(threads_started) schedule(dynamic, 64)
   for (int i = 0; i < n; ++i) {
     NearestSegments& s = seen[i];
     std::size_t kept = 0;
@@ -286,7 +286,7 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
 
   // One solve per segment; each vertex keeps its largest weights (of equal ones, the first segment's).
   TopWeights top(n);
-#pragma omp parallel num_threads(thread_count)
+#pragma omp parallel num_threads(threads_started)
   {
     TopWeights mine(n);
 #pragma omp for schedule(dynamic, 1)

@@ -209,6 +209,15 @@ TEST(centring_fit, one_and_two_threads_give_the_same_bits) {
   EXPECT_EQ(fit_graph(mesh.V, mesh.T, X, E, one).joints, fit_graph(mesh.V, mesh.T, X, E, two).joints);
 }
 
+// More threads asked for than the machine has start only as many (100,000 crashed the process).
+TEST(centring_fit, far_more_threads_than_cores_give_the_same_bits) {
+  const auto [mesh, X, E] = bent_chain_in_l_solid();
+  FitOptions one = centring(), many = centring();
+  one.threads = 1;
+  many.threads = 100000;
+  EXPECT_EQ(fit_graph(mesh.V, mesh.T, X, E, one).joints, fit_graph(mesh.V, mesh.T, X, E, many).joints);
+}
+
 // A Y template at 0.4 of the solid's size and beside it. Moved as a whole first (align), it lands centred in the
 // three arms and reaches into their ends (the last sample's cell then balances at the tip); without, the template's
 // scale grows back slowly and the fixed point stops with the tips short of the ends.

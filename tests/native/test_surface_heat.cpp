@@ -112,6 +112,12 @@ TEST(surface_heat, one_and_two_threads_give_the_same_bits) {
   const VertexWeights b = heat_weights(mesh.V, mesh.T, bar.X, bar.E, two);
   EXPECT_EQ(a.segment, b.segment);
   EXPECT_EQ(a.weight, b.weight);
+  HeatOptions many;
+  many.threads =
+      100000;  // starts only as many as there are cores (it crashed the process, each holding a row per vertex)
+  const VertexWeights c = heat_weights(mesh.V, mesh.T, bar.X, bar.E, many);
+  EXPECT_EQ(a.segment, c.segment);
+  EXPECT_EQ(a.weight, c.weight);
 }
 
 TEST(surface_heat, bad_input_is_refused_with_a_reason) {

@@ -70,7 +70,7 @@ struct FitOptions {
   std::vector<bool> labelling;  // the segments that are bones (empty: all); fit_bones leaves out links. Heat labels
                                 // vertices with bones only (a link's vertices belong to the bones around it), and
                                 // the centring fit does not pull a link's samples outside the mesh
-  int threads = 0;              // 0 = all cores
+  int threads = 0;              // 0 = all cores; more than the machine's processors start only as many
   // Called after each L-BFGS iteration with (round, iteration, F in caller units); returning false cancels.
   std::function<bool(int, int, double)> progress;
 };

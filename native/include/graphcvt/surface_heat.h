@@ -14,7 +14,7 @@ struct HeatOptions {
   double source_weight = 4;
   // Which segments may label vertices (empty: all); the others are not heat sources.
   std::vector<bool> labelling;
-  int threads = 0;  // 0 = all cores
+  int threads = 0;  // 0 = all cores; more than the machine's processors start only as many
 };
 
 // Skin weights from the heat: per vertex its (at most) four segments of largest w_e, those of at least 0.025 kept and

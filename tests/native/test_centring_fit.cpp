@@ -201,21 +201,17 @@ TEST(centring_fit, cancelling_returns_the_start) {
   EXPECT_EQ(fit.joints, X);
 }
 
-TEST(centring_fit, one_and_two_threads_give_the_same_bits) {
+// Any thread count gives the same bits; more threads asked for than the machine has start only as many (100,000
+// crashed the process).
+TEST(centring_fit, one_two_and_far_more_threads_than_cores_give_the_same_bits) {
   const auto [mesh, X, E] = bent_chain_in_l_solid();
-  FitOptions one = centring(), two = centring();
-  one.threads = 1;
-  two.threads = 2;
-  EXPECT_EQ(fit_graph(mesh.V, mesh.T, X, E, one).joints, fit_graph(mesh.V, mesh.T, X, E, two).joints);
-}
-
-// More threads asked for than the machine has start only as many (100,000 crashed the process).
-TEST(centring_fit, far_more_threads_than_cores_give_the_same_bits) {
-  const auto [mesh, X, E] = bent_chain_in_l_solid();
-  FitOptions one = centring(), many = centring();
-  one.threads = 1;
-  many.threads = 100000;
-  EXPECT_EQ(fit_graph(mesh.V, mesh.T, X, E, one).joints, fit_graph(mesh.V, mesh.T, X, E, many).joints);
+  FitOptions options = centring();
+  options.threads = 1;
+  const Points one = fit_graph(mesh.V, mesh.T, X, E, options).joints;
+  for (int threads : {2, 100000}) {
+    options.threads = threads;
+    EXPECT_EQ(fit_graph(mesh.V, mesh.T, X, E, options).joints, one) << threads << " threads";
+  }
 }
 
 // A Y template at 0.4 of the solid's size and beside it. Moved as a whole first (align), it lands centred in the

@@ -296,7 +296,8 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
       for (int i = 0; i < n; ++i)
         for (int s : seen[i].segments)
           if (s == e) rhs[i] = source[i] / seen[i].segments.size();
-      if (rhs.isZero()) continue;
+      if ((rhs.array() == 0).all())
+        continue;  // not isZero(): its 1e-12 is absolute, and a far bone's sources are smaller
       const Eigen::VectorXd w = solver.solve(rhs);
       for (int i = 0; i < n; ++i) mine.offer(i, e, w[i]);
     }

@@ -120,6 +120,18 @@ TEST(surface_heat, one_and_two_threads_give_the_same_bits) {
   EXPECT_EQ(a.weight, c.weight);
 }
 
+// Bones ten million units from the bar: each source term is about area / distance^2, 1e-15 here, which a test for
+// zero with Eigen's absolute 1e-12 had skipped, leaving every vertex with no weight.
+TEST(surface_heat, bones_far_from_the_mesh_still_weight_every_vertex) {
+  const Bar bar;
+  const Points X = bar.X.rowwise() + Eigen::RowVector3d(1e7, 0, 0);
+  const VertexWeights weights = heat_weights(bar.mesh.V, bar.mesh.T, X, bar.E);
+  for (Eigen::Index i = 0; i < bar.mesh.V.rows(); ++i) {
+    EXPECT_EQ(weights.segment(i, 0), 0) << "vertex " << i;  // the nearer segment
+    EXPECT_NEAR(weights.weight.row(i).sum(), 1.0, 1e-12) << "vertex " << i;
+  }
+}
+
 TEST(surface_heat, bad_input_is_refused_with_a_reason) {
   const Bar bar;
   EXPECT_THROW(heat_labels(bar.mesh.V, bar.mesh.T, bar.X, Segments(0, 2)), std::invalid_argument);

@@ -21,6 +21,7 @@ add_library(graphcvt SHARED
   src/surface_distance.cpp
   src/mirror_symmetry.cpp
   src/facing.cpp
+  src/start_placement.cpp
   src/fit.cpp
   src/vertex_labels.cpp
   src/surface_heat.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -16,6 +17,7 @@
 #include "graphcvt/mirror_symmetry.h"
 #include "graphcvt/observed_line_search.h"
 #include "graphcvt/soup_tree.h"
+#include "graphcvt/start_placement.h"
 #include "graphcvt/surface_heat.h"
 #include "graphcvt/vertex_labels.h"
 
@@ -175,6 +177,40 @@ Points fit_in_rounds(const Domain& domain, Points joints, const Points& rest, co
   return joints;
 }
 
+// A number for a message: 12.3, 0.0123, 1.2e+06.
+std::string rounded(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+// A start too far off or too large for the cells (start_placement.h): refused, or with align placed on the mesh's
+// box [lo, hi] first, with a warning. Only where the joints move; a segmentation of given bones takes them anywhere.
+void place_start(const Vec3& lo, const Vec3& hi, const FitOptions& options, FitResult& result, Points& X) {
+  const bool aligning = options.align && options.fixed_joints.empty();
+  if (!(options.model == FitModel::centring || options.move_joints || aligning)) return;
+  const StartPlacement start = start_placement(X, lo, hi);
+  const std::string far = rounded(start.distance) + " mesh sizes from the mesh";
+  const std::string sized = rounded(start.size) + " times the mesh's size";
+  if (aligning) {
+    if (start.distance > placed_start_distance || start.size > placed_start_largest ||
+        start.size < placed_start_smallest) {
+      X = placed_on_box(X, lo, hi);
+      result.warnings.push_back("Align First placed the armature on the mesh's bounding box first: it was " +
+                                (start.distance > placed_start_distance ? far : sized));
+    }
+    return;
+  }
+  if (start.distance > refused_start_distance)
+    throw std::invalid_argument(
+        "the armature is " + far +
+        " (between their bounding boxes): place it on the character, or turn on Align First (align)");
+  if (start.size > refused_start_size)
+    throw std::invalid_argument("the armature is " + sized +
+                                " (the diagonals of their bounding boxes; different units?): scale it to the "
+                                "character, or turn on Align First (align)");
+}
+
 }  // namespace
 
 FitModel fit_model_from_name(const std::string& name) {
@@ -222,6 +258,8 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   result.warnings = domain.warnings;
 
   Points rest = units.apply(X);
+  const Vec3 half_box = 0.5 * units.scale * (hi - lo);  // the mesh's box, normalised: centred, diagonal 1
+  place_start(-half_box, half_box, options, result, rest);
   Points joints = rest;
   Samples samples = sample_graph(joints, E, h);
   if (options.model == FitModel::centring) {

@@ -163,14 +163,28 @@ TEST(bad_input, collinear_and_coplanar_sample_sets_fit) {
   EXPECT_TRUE(plane.joints.allFinite());
 }
 
-TEST(bad_input, joints_far_outside_the_mesh_fit_without_nan) {
-  Chain c = chain();
-  c.X.rowwise() += Eigen::RowVector3d(50, 20, -30);
-  const FitResult fit = fit_graph(slab().V, slab().T, c.X, c.E);
-  EXPECT_TRUE(fit.joints.allFinite());
-  EXPECT_TRUE(fit.samples.allFinite());
-  EXPECT_TRUE(fit.sample_centroid.allFinite());
-  for (double e : fit.energy_history) EXPECT_TRUE(std::isfinite(e));
+// A graph far off is refused with the distance, one far larger than the mesh with the size (the cells draw in
+// only from nearby: start_placement.h); with align either is placed on the mesh's box first and fitted there, with
+// a warning.
+TEST(bad_input, a_graph_far_off_or_far_too_large_is_refused_or_with_align_placed_on_the_mesh) {
+  Chain far = chain();
+  far.X.rowwise() += Eigen::RowVector3d(50, 20, -30);
+  Chain huge = chain();
+  huge.X *= 100;
+  EXPECT_THAT(fit_error(slab(), far.X, far.E), HasSubstr("the armature is 27.7 mesh sizes from the mesh"));
+  EXPECT_THAT(fit_error(slab(), huge.X, huge.E), HasSubstr("the armature is 55.3 times the mesh's size"));
+  FitOptions align;
+  align.align = true;
+  for (const Chain& start : {far, huge}) {
+    const FitResult fit = fit_graph(slab().V, slab().T, start.X, start.E, align);
+    EXPECT_TRUE(fit.joints.allFinite());
+    EXPECT_LT(fit.joints.cwiseAbs().col(0).maxCoeff(), 1.0);  // in the slab's length
+    EXPECT_LT(fit.joints.cwiseAbs().rightCols(2).maxCoeff(), 0.3);
+    EXPECT_THAT(fit.warnings.back(), HasSubstr("Align First placed the armature on the mesh's bounding box first"));
+  }
+  Chain small = chain();  // a few bones of a rig (a hand fitted alone) may be much smaller than the mesh
+  small.X *= 0.05;
+  EXPECT_TRUE(fit_graph(slab().V, slab().T, small.X, small.E).joints.allFinite());
 }
 
 }  // namespace

@@ -242,16 +242,17 @@ TEST(centring_fit, align_first_brings_a_small_template_beside_the_mesh_to_the_ri
   }
 }
 
-// A graph far outside the mesh is drawn towards it in finite steps, never NaN. (Holes, T-junctions, skinny
-// triangles, duplicated vertices: test_robustness.cpp runs both models.)
-TEST(centring_fit, a_graph_far_outside_is_drawn_towards_the_mesh) {
+// A graph outside the mesh, within a mesh size of it, is drawn towards it in finite steps, never NaN; farther off it
+// is refused without align (test_bad_input.cpp). (Holes, T-junctions, skinny triangles, duplicated vertices:
+// test_robustness.cpp runs both models.)
+TEST(centring_fit, a_graph_outside_is_drawn_towards_the_mesh) {
   const Mesh mesh = box(Vec3(-1, -0.3, -0.3), Vec3(1, 0.3, 0.3));
   Points X(3, 3);
-  X << 4, 3, 0, 5, 3, 0, 6, 3.5, 0;
+  X << 1.5, 1, 0, 2.5, 1, 0, 3.5, 1.5, 0;  // 0.4 of the box's diagonal from it
   const Segments E = chain(3);
-  const FitResult far = fit_graph(mesh.V, mesh.T, X, E, centring());
-  EXPECT_TRUE(far.joints.allFinite());
-  EXPECT_LT(far.joints.rowwise().norm().maxCoeff(), X.rowwise().norm().minCoeff());
+  const FitResult outside = fit_graph(mesh.V, mesh.T, X, E, centring());
+  EXPECT_TRUE(outside.joints.allFinite());
+  EXPECT_LT(outside.joints.rowwise().norm().maxCoeff(), X.rowwise().norm().minCoeff());
 }
 
 TEST(centring_fit, bad_weights_are_named) {

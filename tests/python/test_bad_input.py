@@ -55,10 +55,14 @@ CASES = {
         r = graphcvt.fit(V, T, X, E)
         assert np.isfinite(r.joints).all()
         print("OK")"""),
-    "joints_far_outside": textwrap.dedent("""
-        r = graphcvt.fit(V, T, X + [50, 20, -30], E)
+    "joints_far_outside": "expect(ValueError, 'mesh sizes from the mesh', lambda: graphcvt.fit(V, T, X + [50, 20, -30], E))",
+    "joints_far_outside_aligned": textwrap.dedent("""
+        r = graphcvt.fit(V, T, X + [50, 20, -30], E, align=True)
         assert np.isfinite(r.joints).all() and np.isfinite(r.sample_centroid).all()
+        assert (np.abs(r.joints) <= [1, 0.3, 0.3]).all(), r.joints
+        assert any("placed the armature on the mesh's bounding box" in w for w in r.warnings)
         print("OK")"""),
+    "armature_in_other_units": "expect(ValueError, 'times the mesh', lambda: graphcvt.fit(V, T, 100 * X, E))",
     "missing_parent": "expect(ValueError, 'ghost', lambda: graphcvt.fit_bones(V, T, [bone('a', parent='ghost')]))",
     "cycle": "expect(ValueError, 'cycle', lambda: graphcvt.fit_bones(V, T, [bone('a', parent='b'), bone('b', parent='a')]))",
     "no_bone_to_fit": "expect(ValueError, 'no bone to fit', lambda: graphcvt.fit_bones(V, T, [bone('a', deform=False)]))",

@@ -79,8 +79,8 @@ Samples to_samples(const IndexArray& edge, const DoubleArray& lambda, Eigen::Ind
   return samples;
 }
 
-// Python progress callback -> native one: called with the GIL held; an exception it raises cancels the fit and
-// is raised again to the caller.
+// Python progress callback -> native one: called with the GIL held; returning False cancels (None goes on), and
+// an exception it raises cancels the fit and is raised again to the caller.
 struct ProgressBridge {
   std::optional<py::function> callback;
   std::optional<py::error_already_set> error;
@@ -90,7 +90,8 @@ struct ProgressBridge {
     return [this](int round, int iteration, double energy) {
       py::gil_scoped_acquire gil;
       try {
-        return py::cast<bool>((*callback)(round, iteration, energy));
+        const py::object answer = (*callback)(round, iteration, energy);
+        return answer.is_none() || py::cast<bool>(answer);  // a callback that returns nothing only watches
       } catch (py::error_already_set& e) {
         error = std::move(e);
         return false;

@@ -107,6 +107,10 @@ def test_progress_can_cancel_and_its_errors_propagate(slab, chain):
     assert r.cancelled and len(calls) == 2
     np.testing.assert_array_equal(r.joints, X)
 
+    watched = []  # a callback that returns nothing only watches: the fit runs to its end
+    r = graphcvt.fit(V, T, X, E, progress=lambda rnd, it, f: watched.append(it))
+    assert not r.cancelled and len(watched) == r.iterations == graphcvt.fit(V, T, X, E).iterations > 2
+
     def broken(rnd, it, f):
         raise KeyError("from the callback")
 

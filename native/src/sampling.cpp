@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -22,9 +23,15 @@ Samples sample_graph(const Points& X, const Segments& E, double h) {
   for (Eigen::Index e = 0; e < E.rows(); ++e) {
     const double n = std::max(1.0, std::ceil((X.row(E(e, 1)) - X.row(E(e, 0))).norm() / h));
     total += n;
-    if (!(total <= max_samples))
-      throw std::invalid_argument("sampling interval h = " + std::to_string(h) + " is too small: more than " +
-                                  std::to_string(static_cast<long>(max_samples)) + " samples");
+    if (!(total <= max_samples)) {
+      double length = 0;
+      for (Eigen::Index f = 0; f < E.rows(); ++f) length += (X.row(E(f, 1)) - X.row(E(f, 0))).norm();
+      char text[160];  // fit_graph samples in units of the mesh's bbox diagonal
+      std::snprintf(text, sizeof text,
+                    "sampling interval h = %.3g is too small for segments %.3g long together: more than %.0f samples",
+                    h, length, max_samples);
+      throw std::invalid_argument(text);
+    }
     intervals[e] = static_cast<int>(n);
   }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -87,6 +88,14 @@ double armature_size(const std::vector<Bone>& bones) {
     hi = hi.cwiseMax(bone.head).cwiseMax(bone.tail);
   }
   const double size = (hi - lo).norm();
+  if (!std::isfinite(size)) {  // finite ends (validated) so far apart that their distance overflows
+    const auto farthest = std::max_element(bones.begin(), bones.end(), [](const Bone& a, const Bone& b) {
+      return std::max(a.head.cwiseAbs().maxCoeff(), a.tail.cwiseAbs().maxCoeff()) <
+             std::max(b.head.cwiseAbs().maxCoeff(), b.tail.cwiseAbs().maxCoeff());
+    });
+    throw std::invalid_argument("the armature is too large to measure (its bounding box's diagonal overflows): bone '" +
+                                farthest->name + "' has an end far off");
+  }
   return size > 0 ? size : 1.0;
 }
 
@@ -95,6 +104,13 @@ std::vector<bool> fitted_flags(const std::vector<Bone>& bones, double tol) {
   for (std::size_t b = 0; b < bones.size(); ++b)
     fitted[b] = bones[b].fit && bones[b].deform && (bones[b].tail - bones[b].head).norm() > tol;
   return fitted;
+}
+
+// "shorter than 1.2e-08 (1e-06 of the armature's size)": one bone far off makes every other one "zero".
+std::string shorter_than(double tol) {
+  char text[96];
+  std::snprintf(text, sizeof text, "shorter than %.3g (%.3g of the armature's size)", tol, kMergeFraction);
+  return text;
 }
 
 [[noreturn]] void throw_nothing_to_fit(const std::vector<Bone>& bones, double tol) {
@@ -110,7 +126,7 @@ std::vector<bool> fitted_flags(const std::vector<Bone>& bones, double tol) {
   throw std::invalid_argument("no bone to fit: need deform bones with fit set and non-zero length; of " +
                               std::to_string(bones.size()) + " bones, " + std::to_string(not_deform) +
                               " are not deform bones, " + std::to_string(left_out) + " are left out of the fit and " +
-                              std::to_string(too_short) + " have (nearly) zero length");
+                              std::to_string(too_short) + " have (nearly) zero length, " + shorter_than(tol));
 }
 
 int nearest_fitted_ancestor(int bone, const std::vector<int>& parents, const std::vector<bool>& fitted) {

@@ -63,6 +63,8 @@ CASES = {
         assert any("placed the armature on the mesh's bounding box" in w for w in r.warnings)
         print("OK")"""),
     "armature_in_other_units": "expect(ValueError, 'times the mesh', lambda: graphcvt.fit(V, T, 100 * X, E))",
+    "h_too_small": "expect(ValueError, 'sampling interval h = 1e-09 is too small for segments 1.2', lambda: graphcvt.sample(X, E, h=1e-9))",
+    "bone_end_overflows": "expect(ValueError, \"too large to measure (its bounding box's diagonal overflows): bone 'b'\", lambda: graphcvt.fit_bones(V, T, [bone('a'), bone('b', tail=(0, 0, 1e300))]))",
     "missing_parent": "expect(ValueError, 'ghost', lambda: graphcvt.fit_bones(V, T, [bone('a', parent='ghost')]))",
     "cycle": "expect(ValueError, 'cycle', lambda: graphcvt.fit_bones(V, T, [bone('a', parent='b'), bone('b', parent='a')]))",
     "no_bone_to_fit": "expect(ValueError, 'no bone to fit', lambda: graphcvt.fit_bones(V, T, [bone('a', deform=False)]))",

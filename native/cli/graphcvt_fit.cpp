@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,6 +46,15 @@ double parse_number(const std::string& flag, const std::string& text) {
   return value;
 }
 
+// A whole number of at least `least` that fits an int: --threads 99999999999 and --max-iterations 2.5 are errors.
+int parse_count(const std::string& flag, const std::string& text, int least) {
+  const double value = parse_number(flag, text);
+  if (value != std::floor(value) || value < least || value > std::numeric_limits<int>::max())
+    throw UsageError(flag + " needs a whole number from " + std::to_string(least) + " to " +
+                     std::to_string(std::numeric_limits<int>::max()) + ", got '" + text + "'");
+  return static_cast<int>(value);
+}
+
 Arguments parse_arguments(int argc, char** argv) {
   Arguments args;
   std::vector<std::string> positional;
@@ -69,18 +79,19 @@ Arguments parse_arguments(int argc, char** argv) {
       args.options.align = true;
     else if (flag == "--gamma")
       args.options.gamma = parse_number(flag, value());
-    else if (flag == "--h")
+    else if (flag == "--h") {
       args.options.h = parse_number(flag, value());
-    else if (flag == "--h-fraction")
+      if (!(args.options.h > 0)) throw UsageError("--h must be positive");  // 0 would mean "not given"
+    } else if (flag == "--h-fraction")
       args.options.h_fraction = parse_number(flag, value());
     else if (flag == "--method")
       args.options.method = graphcvt::clip_method_from_name(value());
     else if (flag == "--segmentation")
       args.options.segmentation = graphcvt::segmentation_from_name(value());
     else if (flag == "--threads")
-      args.options.threads = static_cast<int>(parse_number(flag, value()));
+      args.options.threads = parse_count(flag, value(), 0);
     else if (flag == "--max-iterations")
-      args.options.max_iterations = static_cast<int>(parse_number(flag, value()));
+      args.options.max_iterations = parse_count(flag, value(), 1);
     else if (flag == "--no-links")
       args.skeleton_options.link_unconnected = false;
     else if (flag == "--no-mirror")
@@ -91,7 +102,6 @@ Arguments parse_arguments(int argc, char** argv) {
       positional.push_back(flag);
   }
   if (positional.size() != 2) throw UsageError("expected MESH and SKELETON.json");
-  if (args.options.h < 0) throw UsageError("--h must be positive");
   args.mesh = positional[0];
   args.skeleton = positional[1];
   return args;

@@ -49,9 +49,10 @@ std::string format_name(const std::string& ext) {
 void check_indices(const std::string& path, const std::vector<Polygon>& polygons, std::size_t vertex_count) {
   for (std::size_t f = 0; f < polygons.size(); ++f)
     for (const std::size_t v : polygons[f])
-      if (v >= vertex_count)
-        throw mesh_error(path, "polygon " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                                   " (0-based) but there are only " + std::to_string(vertex_count) + " vertices");
+      if (v >= vertex_count)  // a relative OBJ index before the first vertex arrives wrapped around: print it signed
+        throw mesh_error(path, "polygon " + std::to_string(f) + " refers to vertex " +
+                                   std::to_string(static_cast<long long>(v)) + " (0-based) but there are only " +
+                                   std::to_string(vertex_count) + " vertices");
 }
 
 void check_corner_counts(const std::string& path, const std::vector<Polygon>& polygons) {

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -116,7 +116,7 @@ std::vector<Bone> parse_skeleton_json(const std::string& text, const std::string
   json document;
   try {
     document = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number out of range (1e400)
     throw std::runtime_error(prefix + "malformed JSON (" + e.what() + ")");
   }
   try {
@@ -132,9 +132,12 @@ std::vector<Bone> read_skeleton_json(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) throw std::runtime_error("skeleton '" + path + "': file does not exist");
   std::ifstream in(path);
-  std::stringstream text;
-  if (!(in && text << in.rdbuf())) throw std::runtime_error("skeleton '" + path + "': file cannot be read");
-  return parse_skeleton_json(text.str(), path);
+  if (!in) throw std::runtime_error("skeleton '" + path + "': file cannot be read");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw std::runtime_error("skeleton '" + path + "': file cannot be read");
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw std::runtime_error("skeleton '" + path + "': file is empty");
+  return parse_skeleton_json(text, path);
 }
 
 std::string bone_fit_result_json(const BoneFitResult& result, int indent) {

@@ -103,3 +103,18 @@ def test_bad_option_values(cli, character):
     one_line_error(run(cli, character[0], character[1], "--method", "slow"), "unknown clipping method")
     one_line_error(run(cli, character[0], character[1], "--segmentation", "voronoi"), "unknown segmentation")
     one_line_error(run(cli, character[0]), "expected MESH and SKELETON.json")
+    one_line_error(run(cli, *character, "--threads", "99999999999"), "--threads needs a whole number from 0 to")
+    one_line_error(run(cli, *character, "--max-iterations", "2.5"), "--max-iterations needs a whole number from 1")
+    one_line_error(run(cli, *character, "--h", "0"), "--h must be positive")
+
+
+def test_bad_files_are_named_with_what_is_wrong(cli, character, tmp_path):
+    empty = tmp_path / "empty.json"
+    empty.write_text("\n")
+    one_line_error(run(cli, character[0], empty), "empty.json': file is empty")
+    overflow = tmp_path / "overflow.json"
+    overflow.write_text('{"joints": [{"name": "a", "head": [0, 0, 1e400], "tail": [0, 0, 1]}]}')
+    one_line_error(run(cli, character[0], overflow), "overflow.json': malformed JSON")
+    before_first = tmp_path / "relative.obj"  # OBJ's relative index -7 with three vertices: before the first
+    before_first.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -7\n")
+    one_line_error(run(cli, before_first, character[1]), "refers to vertex -4 (0-based)")

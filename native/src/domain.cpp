@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -61,9 +62,13 @@ Domain prepare_domain(const Points& V, const Triangles& soup, bool with_tree) {
                               " edges without a matching edge the other way); they were closed for its inside");
   const double diagonal = domain.bbox_diagonal();
   const double volume = signed_volume(V, T);
-  if (!(std::abs(volume) > 1e-9 * diagonal * diagonal * diagonal))
-    throw std::invalid_argument("mesh encloses no volume (signed volume " + std::to_string(volume) +
-                                "): it must be a closed surface, or a soup of closed pieces");
+  if (!(std::abs(volume) > 1e-9 * diagonal * diagonal * diagonal)) {
+    char text[64];  // as a share of the bbox diagonal cubed: pieces far apart have a tiny one
+    std::snprintf(text, sizeof text, "%.3g", volume / (diagonal * diagonal * diagonal));
+    throw std::invalid_argument("mesh encloses no volume (signed volume " + std::string(text) +
+                                " of its bounding box's diagonal cubed; at least 1e-09 is needed): it must be a "
+                                "closed surface, or a soup of closed pieces not far apart");
+  }
   domain.flipped = volume < 0;
   domain.volume = std::abs(volume);
   if (domain.flipped) domain.warnings.push_back("mesh faces inward (negative volume); its triangles were flipped");

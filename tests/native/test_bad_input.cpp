@@ -64,6 +64,10 @@ TEST(bad_input, mesh_without_volume) {
   plane.T << 0, 1, 2, 0, 2, 3;
   EXPECT_THAT(fit_error(plane, c.X, c.E), HasSubstr("no volume"));
   EXPECT_THAT(fit_error(box(Vec3(0, 0, 0), Vec3(1, 1, 0)), c.X, c.E), HasSubstr("no volume"));
+  // Two unit cubes a billion apart: closed, but a vanishing share of their box (it had printed "0.000000").
+  const Mesh apart = merged(box(Vec3(0, 0, 0), Vec3(1, 1, 1)), box(Vec3(1e9, 0, 0), Vec3(1e9 + 1, 1, 1)));
+  EXPECT_THAT(fit_error(apart, c.X, c.E), HasSubstr("no volume (signed volume 2e-27 of its bounding box's diagonal "
+                                                    "cubed; at least 1e-09 is needed)"));
 }
 
 TEST(bad_input, non_finite_coordinates) {

@@ -28,6 +28,7 @@ namespace {
 struct Cancelled {};
 struct NonFiniteEnergy {};
 struct NonFiniteStep {};
+struct CollapsedStep {};
 
 void check_options(const FitOptions& options, Eigen::Index joint_count) {
   auto require = [](bool ok, const std::string& message) {
@@ -88,6 +89,10 @@ class Objective {
     // A vanishing curvature y.s in the L-BFGS update can make the direction non-finite near the minimum.
     if (!theta.allFinite()) throw NonFiniteStep{};
     const Points X = joints_.joints(theta);
+    // A trial step can shrink one of Align First's axis scales, exp(s), until a segment's two joints coincide (the
+    // bundled human shifted 0.7 of the diagonal along x did); such a step is refused as a non-finite one is.
+    for (Eigen::Index e = 0; e < E_.rows(); ++e)
+      if (X.row(E_(e, 0)) == X.row(E_(e, 1))) throw CollapsedStep{};
     const Energy energy = evaluate_energy(domain_, X, E_, samples_, options_.gamma, options_.method, options_.threads,
                                           options_.keep_rest_shape ? &rest_ : nullptr);
     ++result_.evaluations;
@@ -150,6 +155,8 @@ Points minimise(const Domain& domain, const JointParametrisation& joints, const 
     // Rounding at the minimum: the best joints seen are kept.
   } catch (const NonFiniteEnergy&) {
     result.warnings.push_back("an L-BFGS trial step gave a non-finite energy; the best joints seen were kept");
+  } catch (const CollapsedStep&) {
+    result.warnings.push_back("an L-BFGS trial step collapsed a segment; the best joints seen were kept");
   } catch (const std::invalid_argument&) {
     throw;
   } catch (const std::runtime_error&) {

@@ -217,3 +217,19 @@ def test_fit_bones_gives_each_vertex_up_to_four_weights_led_by_its_label(charact
         assert ((groups < 0) == (weights == 0)).all() and (groups < len(r["bone_names"])).all()
         blended = (groups[:, 1] >= 0).mean()
         assert (blended > 0.2) if segmentation == "heat" else (blended == 0)
+
+
+def test_align_first_survives_a_trial_step_that_collapses_a_segment(character):
+    """The paper's Align First (axis scales exp(s) and a translation) from the bundled rig shifted 0.7 of the diagonal
+    along x: an L-BFGS trial step shrinks a scale until two joints coincide. That step is refused and the best joints
+    kept (it had stopped the fit with "segment 3 has zero length")."""
+    V, T = graphcvt.read_mesh(str(character[0]))
+    joints = json.loads(character[1].read_text())["joints"]
+    shift = np.array([0.7 * np.linalg.norm(V.max(0) - V.min(0)), 0, 0])
+    bones = [dict(name=j["name"], parent=None if j["parent"] is None else joints[j["parent"]]["name"],
+                  head=list(np.add(j["head"], shift)), tail=list(np.add(j["tail"], shift))) for j in joints]
+    r = graphcvt.fit_bones(V, T, bones, model="paper", align=True, threads=1)
+    assert "an L-BFGS trial step collapsed a segment; the best joints seen were kept" in r["warnings"]
+    heads = np.array([head for head, _ in r["bones"].values()])
+    assert np.isfinite(heads).all() and (heads[:, 0] < V[:, 0].max()).all()  # drawn back into the mesh's x range
+    assert abs(np.asarray(r["vertex_weights"]).sum(1) - 1).max() < 1e-9

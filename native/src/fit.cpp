@@ -208,14 +208,16 @@ void place_start(const Vec3& lo, const Vec3& hi, const FitOptions& options, FitR
     }
     return;
   }
+  // Align First does not move a graph with fixed joints, so it is no way out there.
+  const std::string or_align =
+      options.align ? " (Align First does not move a graph with fixed joints)" : ", or turn on Align First (align)";
   if (start.distance > refused_start_distance)
-    throw std::invalid_argument(
-        "the armature is " + far +
-        " (between their bounding boxes): place it on the character, or turn on Align First (align)");
+    throw std::invalid_argument("the armature is " + far +
+                                " (between their bounding boxes): place it on the character" + or_align);
   if (start.size > refused_start_size)
-    throw std::invalid_argument("the armature is " + sized +
-                                " (the diagonals of their bounding boxes; different units?): scale it to the "
-                                "character, or turn on Align First (align)");
+    throw std::invalid_argument(
+        "the armature is " + sized +
+        " (the diagonals of their bounding boxes; different units?): scale it to the character" + or_align);
 }
 
 }  // namespace
@@ -252,6 +254,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const Points unit_V = units.apply(V);
   const Domain domain = prepare_domain(unit_V, T, options.method == ClipMethod::fast);
   const double h = options.h > 0 ? options.h * units.scale : options.h_fraction;
+  sample_graph(X, E, h / units.scale);  // too many samples is refused here, in the caller's units of length
 
   std::vector<bool> is_fixed(X.rows(), false);
   for (int j : options.fixed_joints) is_fixed[j] = true;

@@ -113,6 +113,11 @@ std::string shorter_than(double tol) {
   return text;
 }
 
+bool all_at_one_point(const std::vector<Bone>& bones) {
+  return std::all_of(bones.begin(), bones.end(),
+                     [&](const Bone& b) { return b.head == bones.front().head && b.tail == bones.front().head; });
+}
+
 [[noreturn]] void throw_nothing_to_fit(const std::vector<Bone>& bones, double tol) {
   int not_deform = 0, left_out = 0, too_short = 0;
   for (const Bone& bone : bones) {
@@ -123,10 +128,11 @@ std::string shorter_than(double tol) {
     else if ((bone.tail - bone.head).norm() <= tol)
       ++too_short;
   }
-  throw std::invalid_argument("no bone to fit: need deform bones with fit set and non-zero length; of " +
-                              std::to_string(bones.size()) + " bones, " + std::to_string(not_deform) +
-                              " are not deform bones, " + std::to_string(left_out) + " are left out of the fit and " +
-                              std::to_string(too_short) + " have (nearly) zero length, " + shorter_than(tol));
+  throw std::invalid_argument(
+      "no bone to fit: need deform bones with fit set and non-zero length; of " + std::to_string(bones.size()) +
+      " bones, " + std::to_string(not_deform) + " are not deform bones, " + std::to_string(left_out) +
+      " are left out of the fit and " + std::to_string(too_short) + " have (nearly) zero length, " +
+      (all_at_one_point(bones) ? std::string("all their ends at one point") : shorter_than(tol)));
 }
 
 int nearest_fitted_ancestor(int bone, const std::vector<int>& parents, const std::vector<bool>& fitted) {

@@ -106,6 +106,7 @@ def test_bad_option_values(cli, character):
     one_line_error(run(cli, *character, "--threads", "99999999999"), "--threads needs a whole number from 0 to")
     one_line_error(run(cli, *character, "--max-iterations", "2.5"), "--max-iterations needs a whole number from 1")
     one_line_error(run(cli, *character, "--h", "0"), "--h must be positive")
+    one_line_error(run(cli, *character, "--h", "1e-9"), "sampling interval h = 1e-09 is too small")  # the mesh's units
 
 
 def test_bad_files_are_named_with_what_is_wrong(cli, character, tmp_path):

@@ -254,7 +254,6 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const Points unit_V = units.apply(V);
   const Domain domain = prepare_domain(unit_V, T, options.method == ClipMethod::fast);
   const double h = options.h > 0 ? options.h * units.scale : options.h_fraction;
-  sample_graph(X, E, h / units.scale);  // too many samples is refused here, in the caller's units of length
 
   std::vector<bool> is_fixed(X.rows(), false);
   for (int j : options.fixed_joints) is_fixed[j] = true;
@@ -270,6 +269,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   Points rest = units.apply(X);
   const Vec3 half_box = 0.5 * units.scale * (hi - lo);  // the mesh's box, normalised: centred, diagonal 1
   place_start(-half_box, half_box, options, result, rest);
+  sample_graph(units.revert(rest), E, h / units.scale);  // too many samples is refused here, in the caller's units
   Points joints = rest;
   Samples samples = sample_graph(joints, E, h);
   if (options.model == FitModel::centring) {

@@ -65,6 +65,10 @@ CASES = {
     "far_with_fixed_joints_and_align": "expect(ValueError, 'Align First does not move a graph with fixed joints', lambda: graphcvt.fit(V, T, X + [50, 20, -30], E, fixed=[0], align=True))",
     "bones_at_one_point": "expect(ValueError, 'all their ends at one point', lambda: graphcvt.fit_bones(V, T, [bone('a', tail=(0, 0, 0)), bone('b', tail=(0, 0, 0))]))",
     "armature_in_other_units": "expect(ValueError, 'times the mesh', lambda: graphcvt.fit(V, T, 100 * X, E))",
+    "armature_in_other_units_aligned": textwrap.dedent("""
+        r = graphcvt.fit(V, T, 1e5 * X, E, align=True)  # millions of samples at this size, had it not been placed first
+        assert (np.abs(r.joints) <= [1, 0.3, 0.3]).all(), r.joints
+        print("OK")"""),
     "h_too_small": "expect(ValueError, 'sampling interval h = 1e-09 is too small for segments 1.2', lambda: graphcvt.sample(X, E, h=1e-9))",
     "bone_end_overflows": "expect(ValueError, \"too large to measure (its bounding box's diagonal overflows): bone 'b'\", lambda: graphcvt.fit_bones(V, T, [bone('a'), bone('b', tail=(0, 0, 1e300))]))",
     "missing_parent": "expect(ValueError, 'ghost', lambda: graphcvt.fit_bones(V, T, [bone('a', parent='ghost')]))",

@@ -1,8 +1,8 @@
-// graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] [--cell-reach R]
-//              [--align] [--gamma G] [--h H] [--h-fraction F] [--method fast|pipeline|reference]
+// graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--weights-only] [--model paper|centring] [--pose-weight W]
+//              [--cell-reach R] [--align] [--gamma G] [--h H] [--h-fraction F] [--method fast|pipeline|reference]
 //              [--segmentation automatic|heat|cells] [--threads N] [--max-iterations N] [--no-links] [--no-mirror]
-// Fits the skeleton's bones into the mesh and writes the result document (docs/formats.md). Any failure: one line
-// on stderr and a non-zero exit code.
+// Fits the skeleton's bones into the mesh (--weights-only: keeps them, only the vertex groups are made) and writes
+// the result document (docs/formats.md). Any failure: one line on stderr and a non-zero exit code.
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -19,8 +19,8 @@
 namespace {
 
 constexpr const char* usage =
-    "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--model paper|centring] [--pose-weight W] "
-    "[--cell-reach R] [--align] [--gamma G] [--h H] [--h-fraction F]\n"
+    "usage: graphcvt-fit MESH SKELETON.json [-o RESULT.json] [--weights-only] [--model paper|centring] "
+    "[--pose-weight W] [--cell-reach R] [--align] [--gamma G] [--h H] [--h-fraction F]\n"
     "                    [--method fast|pipeline|reference] [--segmentation automatic|heat|cells] [--threads N] "
     "[--max-iterations N] [--no-links] [--no-mirror]\n";
 
@@ -77,6 +77,8 @@ Arguments parse_arguments(int argc, char** argv) {
       args.options.pose_weight = parse_number(flag, value());
     else if (flag == "--align")
       args.options.align = true;
+    else if (flag == "--weights-only")
+      args.options.move_joints = false;
     else if (flag == "--gamma")
       args.options.gamma = parse_number(flag, value());
     else if (flag == "--h") {

@@ -281,6 +281,10 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
       return start;
     }
   }
+  if (!options.move_joints) {  // Align First alone
+    samples = sample_graph(rest, E, h);
+    return rest;
+  }
   Points X = rest;
   SampleCountRounds counts_so_far;
   // Rounds as in the paper's section 4.1: the lambdas stay fixed while the fixed point runs, so that the samples

@@ -195,7 +195,7 @@ std::string rounded(double x) {
 // box [lo, hi] first, with a warning. Only where the joints move; a segmentation of given bones takes them anywhere.
 void place_start(const Vec3& lo, const Vec3& hi, const FitOptions& options, FitResult& result, Points& X) {
   const bool aligning = options.align && options.fixed_joints.empty();
-  if (!(options.model == FitModel::centring || options.move_joints || aligning)) return;
+  if (!(options.move_joints || aligning)) return;
   const StartPlacement start = start_placement(X, lo, hi);
   const std::string far = rounded(start.distance) + " mesh sizes from the mesh";
   const std::string sized = rounded(start.size) + " times the mesh's size";
@@ -281,7 +281,9 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
         result.cancelled = true;
       return !result.cancelled;
     };
-    if (!free_joints.empty()) joints = centring_fit(domain, rest, E, h, options, is_fixed, observe, samples, result);
+    const bool aligning = options.align && options.fixed_joints.empty();
+    if (!free_joints.empty() && (options.move_joints || aligning))
+      joints = centring_fit(domain, rest, E, h, options, is_fixed, observe, samples, result);
   } else if (options.align && options.fixed_joints.empty()) {
     joints = fit_in_rounds(domain, joints, rest, E, h, options, units, result, samples,
                            [&](const Points& start) { return std::make_unique<AxisScaleTranslation>(start, h); });
@@ -304,7 +306,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   Segments bones(static_cast<Eigen::Index>(labelling.size()), 2);
   for (std::size_t k = 0; k < labelling.size(); ++k) bones.row(k) = E.row(labelling[k]);
 
-  const bool joints_moved = options.model == FitModel::centring || options.move_joints || options.align;
+  const bool joints_moved = options.move_joints || (options.align && options.fixed_joints.empty());
   if (options.mirror && joints_moved) {
     // In units of the diagonal: the mesh matches its image to 0.5%; mates lie within 8% of each other's image.
     const auto near_surface = [&](const Vec3& p) { return domain.tree->near(domain.corners, p, 0.005); };
@@ -327,7 +329,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const Energy final_energy = evaluate_energy(domain, joints, E, samples, options.gamma, options.method,
                                               options.threads, options.keep_rest_shape ? &rest : nullptr);
   const Points P = sample_positions(joints, E, samples);
-  result.joints = units.revert(joints);
+  result.joints = joints_moved ? units.revert(joints) : X;  // unmoved: the caller's bits, not a round trip
   result.samples = units.revert(P);
   result.sample_edge = samples.edge;
   result.sample_lambda = samples.lambda;

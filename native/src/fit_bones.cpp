@@ -80,7 +80,11 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
                           "armature's toes point)"
                         : ""));
   const Points& joints = result.fit.cancelled ? result.graph.joints : result.fit.joints;
-  result.head_tail = graph_to_bones(bones, result.graph, joints);
+  if (options.move_joints || (options.align && options.fixed_joints.empty())) {
+    result.head_tail = graph_to_bones(bones, result.graph, joints);
+  } else {  // a segmentation alone: every bone as it came, not its end merged into a joint with a neighbour's
+    for (const Bone& bone : bones) result.head_tail.emplace_back(bone.head, bone.tail);
+  }
 
   // Vertex groups go to the fitted bones; a link's cells belong to the ancestor it hangs from.
   std::vector<int> group_of_bone(bones.size(), -1);

@@ -190,6 +190,28 @@ TEST(centring_fit, fixed_joints_do_not_move) {
   EXPECT_GT((fit.joints.row(0) - X.row(0)).norm(), 1e-3);
 }
 
+// move_joints off means the same in both models: the joints stay (the add-on's Move Bones off, weights only; it
+// used to be ignored by the centring fit, which moved them and made the segmentation from where they went), and
+// the segmentation is the paper model's with the joints as they are. With align, Align First alone moves them, as
+// a whole: every bone keeps its length up to the one scale.
+TEST(centring_fit, move_joints_off_keeps_the_joints_or_only_aligns_them) {
+  const auto [mesh, X, E] = bent_chain_in_l_solid();
+  FitOptions options = centring();
+  options.move_joints = false;
+  const FitResult kept = fit_graph(mesh.V, mesh.T, X, E, options);
+  EXPECT_EQ(kept.joints, X);
+  EXPECT_EQ(kept.iterations, 0);
+  FitOptions paper;
+  paper.move_joints = false;
+  EXPECT_EQ(fit_graph(mesh.V, mesh.T, X, E, paper).vertex_labels, kept.vertex_labels);
+  options.align = true;
+  const FitResult aligned = fit_graph(mesh.V, mesh.T, X, E, options);
+  EXPECT_GT((aligned.joints - X).norm(), 1e-3);
+  const auto length = [&](const Points& joints, int e) { return (joints.row(E(e, 1)) - joints.row(E(e, 0))).norm(); };
+  const double scale = length(aligned.joints, 0) / length(X, 0);
+  for (Eigen::Index e = 1; e < E.rows(); ++e) EXPECT_NEAR(length(aligned.joints, e), scale * length(X, e), 1e-9);
+}
+
 TEST(centring_fit, cancelling_returns_the_start) {
   const auto [mesh, X, E] = bent_chain_in_l_solid();
   FitOptions options = centring();

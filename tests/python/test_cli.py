@@ -39,6 +39,26 @@ def test_no_mirror_leaves_the_fit_as_it_comes(cli, character, tmp_path):
     assert abs(left[0] + right[0]) > 1e-6  # the artist's rig is not exactly symmetric, nor is its fit
 
 
+def test_weights_only_keeps_the_bones_and_follows_the_artists_weights(cli, character, tmp_path):
+    """--weights-only (either model) writes the bones back as they came and groups the vertices: with the artist's own
+    rig, 9 in 10 of them go to the bone the artist weighted most (docs/accuracy.md, "Segmentation against bone
+    heat")."""
+    mesh, skeleton = character
+    document = json.loads(skeleton.read_text())
+    names = [j["name"] for j in document["joints"]]
+    artist = [names[max(w, key=lambda pair: pair[1])[0]] if w else None for w in document["skin"]["weights"]]
+    for model in ("centring", "paper"):
+        out = tmp_path / f"{model}.json"
+        r = run(cli, mesh, skeleton, "-o", out, "--weights-only", "--model", model)
+        assert r.returncode == 0, r.stderr
+        result = json.loads(out.read_text())
+        assert result["iterations"] == 0
+        for j in document["joints"]:
+            assert result["bones"][j["name"]]["head"] == j["head"] and result["bones"][j["name"]]["tail"] == j["tail"]
+        ours = [result["bone_names"][label] for label in result["vertex_labels"]]
+        assert np.mean([a == o for a, o in zip(artist, ours) if a is not None]) > 0.9
+
+
 def test_align_brings_a_small_rig_placed_off_centre_back(cli, character, tmp_path):
     """--align moves the rig as a whole first: the artist's rig scaled 0.6 about the mesh's middle and lifted by a
     tenth of the height comes back nearer its artist's joints with it than without it."""

@@ -219,6 +219,24 @@ def test_fit_bones_gives_each_vertex_up_to_four_weights_led_by_its_label(charact
         assert (blended > 0.2) if segmentation == "heat" else (blended == 0)
 
 
+def test_weights_only_keeps_every_bone_in_either_model(character):
+    """move_joints=False (the add-on's Move Bones off): the bones come back as they went in, bit for bit, and the
+    groups are the same for both models. The centring model used to ignore it and fit the rig first."""
+    mesh, rig = character
+    V, T = graphcvt.read_mesh(str(mesh))
+    joints = json.loads(rig.read_text())["joints"]
+    bones = [dict(name=j["name"], parent=None if j["parent"] is None else joints[j["parent"]]["name"],
+                  head=j["head"], tail=j["tail"], connected=j["use_connect"], deform=j["use_deform"]) for j in joints]
+    by_model = {model: graphcvt.fit_bones(V, T, bones, model=model, move_joints=False, threads=1)
+                for model in ("paper", "centring")}
+    for r in by_model.values():
+        assert r["iterations"] == 0
+        for j in joints:
+            np.testing.assert_array_equal(np.array(r["bones"][j["name"]]), [j["head"], j["tail"]], err_msg=j["name"])
+    np.testing.assert_array_equal(by_model["paper"]["vertex_labels"], by_model["centring"]["vertex_labels"])
+    np.testing.assert_array_equal(by_model["paper"]["vertex_weights"], by_model["centring"]["vertex_weights"])
+
+
 def test_align_first_survives_a_trial_step_that_collapses_a_segment(character):
     """The paper's Align First (axis scales exp(s) and a translation) from the bundled rig shifted 0.7 of the diagonal
     along x: an L-BFGS trial step shrinks a scale until two joints coincide. That step is refused and the best joints

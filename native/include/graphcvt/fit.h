@@ -15,8 +15,8 @@
 namespace graphcvt {
 
 // paper: L-BFGS on F = G~ + gamma |Omega| R (Eq. 6). centring: bones centred in the mesh's cross-sections with the
-// rig's shape kept up to joint rotations and one scale (centring_fit.h); gamma, keep_rest_shape, move_joints and
-// the L-BFGS tolerances do not apply to it.
+// rig's shape kept up to joint rotations and one scale (centring_fit.h); gamma, keep_rest_shape and the L-BFGS
+// tolerances do not apply to it.
 enum class FitModel { paper, centring };
 
 // @throws std::invalid_argument for an unknown name
@@ -39,7 +39,8 @@ struct FitOptions {
   bool align = false;            // first move the graph as a whole (ignored when joints are fixed). paper:
                                  // axis scales and translation minimising F (joint_parametrisation.h);
                                  // centring: one scale and a translation by the same centring (centring_fit.h)
-  bool move_joints = true;       // then move the joints one by one (the paper's fit)
+  bool move_joints = true;       // then move the joints one by one (either model); false without align: the
+                                 // joints stay where they are and only the segmentation is made
   bool mirror = true;            // where the mesh is its own mirror image about an axis plane through its
                                  // bbox centre, make the fitted joints so (mirror_symmetry.h)
   std::vector<std::pair<int, int>> mirror_pairs;  // with mirror: joints known to be each other's image

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Headless fitting, with the add-on's own pipeline:
 
-    blender --background FILE.blend --python batch.py -- --armature NAME [--mesh NAME ...] [--model M] [--gamma G]
-            [--segmentation automatic|heat|cells] [--output OUT.blend] [--report REPORT.json]
+    blender --background FILE.blend --python batch.py -- --armature NAME [--mesh NAME ...] [--weights-only]
+            [--model M] [--gamma G] [--segmentation automatic|heat|cells] [--output OUT.blend] [--report REPORT.json]
     blender --background FILE.blend --python batch.py -- --all [...]
 
 Without --mesh an armature is fitted to the meshes it already deforms (Armature modifier) or parents; --all does
@@ -38,6 +38,9 @@ def parse_arguments(argv):
     which.add_argument("--all", action="store_true", help="fit every armature to the meshes it deforms or parents")
     parser.add_argument("--mesh", action="append", default=[], metavar="NAME",
                         help="a mesh object to fit into (repeat for several); default: the armature's meshes")
+    parser.add_argument("--weights-only", action="store_true",
+                        help="keep the bones where they are and only weight the meshes to them (in place of "
+                             "Automatic Weights; e.g. the rig Rigify generated from a fitted metarig)")
     parser.add_argument("--model", choices=("centring", "paper"), default="centring",
                         help="centring: centre the bones keeping the rig's shape (default); paper: the CVT energy")
     parser.add_argument("--pose-weight", type=float, default=0.0,
@@ -72,6 +75,8 @@ def parse_arguments(argv):
     arguments = parser.parse_args(argv)
     if arguments.all and arguments.mesh:
         parser.error("--mesh goes with --armature, not with --all")
+    if arguments.weights_only and arguments.no_groups:
+        parser.error("--weights-only writes vertex groups only: it cannot go with --no-groups")
     if not arguments.pose_weight >= 0:
         parser.error(f"--pose-weight must be >= 0, not {arguments.pose_weight}")
     if not arguments.gamma >= 0:
@@ -142,7 +147,7 @@ def main(argv):
     pipeline = import_module(".blender.pipeline", package.__name__)
     options_module = import_module(".core.options", package.__name__)
     options = options_module.FitOptions(
-        model=arguments.model.upper(), pose_weight=arguments.pose_weight, align=arguments.align, mirror=not arguments.no_mirror, cell_reach=arguments.cell_reach,
+        move_bones=not arguments.weights_only, model=arguments.model.upper(), pose_weight=arguments.pose_weight, align=arguments.align, mirror=not arguments.no_mirror, cell_reach=arguments.cell_reach,
         gamma=arguments.gamma,
         keep_shape=arguments.keep_shape, sampling=arguments.sampling, bones=arguments.bones.upper(),
         write_groups=not arguments.no_groups, smooth_weights=not arguments.hard_weights,

@@ -5,8 +5,9 @@
             [--character tests/data/Male_Casual.fbx] [--rig metarig|own]
 
 --rig metarig (default): Rigify's basic human metarig, scaled to the character's height, is fitted into the mesh
-(groups named DEF-...), Rigify generates the control rig, and the mesh is bound to it; the fit uses the add-on's
-defaults (the centring fit, Keep Pose 0, so that the metarig's lowered arms turn into the character's).
+with the add-on's defaults (the centring fit, Keep Pose 0, so that the metarig's lowered arms turn into the
+character's; on a metarig only its bones are written), Rigify generates the control rig, and the add-on weights the
+mesh to the generated rig's deform bones (Move Bones off) and binds it.
 --rig own: the character's own skeleton, scaled 0.8 and shifted, is fitted back (its bones that carry weight; the
 others follow them); the report gives the mean joint error before and after against the file's own rig (blender_scene.REFIT_OPTIONS).
 
@@ -48,15 +49,6 @@ def load_addon(build_dir, out):
     import cvt_armature_fit
     cvt_armature_fit.register()
     return cvt_armature_fit
-
-
-def bind(body, rig):
-    body.modifiers.clear()
-    body.modifiers.new(name=rig.name, type='ARMATURE').object = rig
-    world = body.matrix_world.copy()
-    body.parent = rig
-    body.matrix_parent_inverse = rig.matrix_world.inverted()
-    body.matrix_world = world
 
 
 def picture(path, body, armature, fitted_names, title, reference=None):
@@ -101,7 +93,7 @@ def main():
     if arguments.rig == "metarig":
         addon_utils.enable("rigify", default_set=True)
         armature, body = bs.human_with_metarig(arguments.character)
-        options = addon.core.options.FitOptions(bones="SELECTED", group_prefix="DEF-", bind=False)
+        options = addon.core.options.FitOptions()
         reference = None
     else:
         armature, meshes, reference, _ = bs.displaced_character(arguments.character)
@@ -122,7 +114,9 @@ def main():
         bs.select([armature], armature)
         bpy.ops.pose.rigify_generate()
         rig = armature.data.rigify_target_rig
-        bind(body, rig)
+        weights = addon.core.options.FitOptions(move_bones=False)
+        report["weights"], line = addon.blender.pipeline.fit(bpy.context, rig, [body], weights)
+        print(f"demo: {line}")
         report["generated_rig"] = rig.name
     bpy.ops.wm.save_as_mainfile(filepath=str(out / "fitted.blend"), check_existing=False)
     (out / "report.json").write_text(json.dumps(report, indent=2) + "\n")

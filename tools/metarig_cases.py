@@ -90,8 +90,7 @@ def main():
     addon = demo.load_addon(arguments.build_dir.resolve(), out)
     graphcvt = addon.engine.load()
     FitOptions = addon.core.options.FitOptions
-    options = FitOptions(bones="SELECTED", group_prefix="DEF-", bind=False,
-                         **option_values(arguments.set, FitOptions))
+    options = FitOptions(**option_values(arguments.set, FitOptions))  # on a metarig: its bones only
     addon_utils.enable("rigify", default_set=True)
     names = arguments.names or sorted(p.stem for p in arguments.data.glob("*.obj"))
     rows = []

@@ -3,7 +3,7 @@
 prepare (read and check everything, change nothing), the engine run (core.fit_job), finish (check the result,
 compute what to write, then write it; on any failure put back what was written)."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -29,7 +29,7 @@ class PreparedFit:
     bones: ArmatureBones
     engine_bones: list
     soup: Soup
-    helpers: list  # deform bones left out as helpers (core.bones.HELPER_WEIGHT)
+    notes: list  # warnings about the options and the bones left out, before the engine's own
 
     def job(self):
         arguments = {"V": self.soup.V, "T": self.soup.T, "bones": self.engine_bones,
@@ -40,13 +40,43 @@ class PreparedFit:
 def prepare(context, armature, meshes, options):
     """@throws FitError naming the problem; the scene is unchanged"""
     check_editable(armature, meshes)
+    if not options.move_bones and not options.write_groups:
+        raise FitError("nothing to do: Move Bones and Vertex Groups are both off")
     bones = read_bones(armature, meshes)
+    options, notes = metarig_options(armature.name, bones, options)
     engine_bones = bones.engine_bones(options.bones)
     soup = build_soup(read_meshes(context, armature, meshes))
     engine.load()
+    if options.bones == "DEFORM" and bones.helpers():
+        left_out = "not fitted" + (" (they follow their parents)" if options.move_bones else ", given no group")
+        notes.append(f"{left_out}, weighted by less than one vertex's worth: {', '.join(bones.helpers())}")
+    if options.bones == "DEFORM" and bones.pivots():
+        notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): {', '.join(bones.pivots())}")
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
-                       engine_bones=engine_bones, soup=soup,
-                       helpers=bones.helpers() if options.bones == "DEFORM" else [])
+                       engine_bones=engine_bones, soup=soup, notes=notes)
+
+
+def metarig_options(name, bones, options):
+    """A Rigify metarig's bones are not the deform bones of the rig it generates (DEF-..., the limbs split into
+    segments): groups named for them, or meshes bound to the metarig, deform nothing once the rig is generated.
+    So on a metarig the fit writes the bones alone, unless Group Prefix names the groups, and never binds.
+
+    @return (the options to use, notes for the report)
+    @throws FitError when only groups are asked of a metarig"""
+    if not bones.is_metarig():
+        return options, []
+    if not options.move_bones:
+        raise FitError(f"'{name}' is a Rigify metarig: generate its rig, then weight the meshes to that rig "
+                       f"(Move Bones off)")
+    notes = []
+    if options.write_groups and not options.group_prefix:
+        notes.append("Rigify metarig: no vertex groups written (its bones do not deform); generate the rig, then "
+                     "fit the generated rig with Move Bones off to weight the meshes to its DEF- bones")
+        options = replace(options, write_groups=False)
+    if options.bind:
+        notes.append("Rigify metarig: the meshes were not bound to it (bind the rig it generates)")
+        options = replace(options, bind=False)
+    return options, notes
 
 
 def engine_result(job):
@@ -89,8 +119,9 @@ def apply(context, prepared, result):
                    for part_bones, part_weights in zip(soup.labels_of(bones), soup.labels_of(weights))]
     snapshot = Snapshot(prepared.armature, prepared.meshes)
     try:
-        write_rest_pose(context, prepared.armature, prepared.bones.names, heads, tails,
-                        record=snapshot.record_bones)
+        if options.move_bones:
+            write_rest_pose(context, prepared.armature, prepared.bones.names, heads, tails,
+                            record=snapshot.record_bones)
         if members is not None:
             for obj, obj_members in zip(prepared.meshes, members):
                 write_vertex_groups(obj, obj_members, options.keep_other_groups)
@@ -102,9 +133,7 @@ def apply(context, prepared, result):
         raise FitError(f"writing the fit failed, the scene was put back: {describe_error(error)}") from error
     entry = report_entry(result, prepared.armature.name, [obj.name for obj in prepared.meshes],
                          len(prepared.soup.V), len(prepared.soup.T))
-    if prepared.helpers:
-        entry["warnings"].insert(0, f"not fitted, weighted by less than one vertex's worth (they follow their "
-                                    f"parents): {', '.join(prepared.helpers)}")
+    entry["warnings"][:0] = prepared.notes
     return entry
 
 
@@ -115,7 +144,7 @@ def finish(context, prepared, job):
     @throws FitError; the scene is then as it was"""
     result = engine_result(job)
     entry = apply(context, prepared, result)
-    return entry, summary_line(result, len(prepared.meshes))
+    return entry, summary_line(result, len(prepared.meshes), prepared.options.move_bones)
 
 
 def fit(context, armature, meshes, options):

@@ -29,6 +29,10 @@ _SEGMENTATIONS = (
 
 # FitOptions field -> (property type, label, settings); the default always comes from core.options.FitOptions.
 _OPTIONS = {
+    "move_bones": (BoolProperty, "Move Bones", dict(
+        description="Fit the bones into the meshes. Off: keep them where they are and only weight the meshes to "
+                    "them, in place of Automatic Weights (e.g. for the rig Rigify generated from a fitted "
+                    "metarig)")),
     "model": (EnumProperty, "Method", dict(items=_METHODS)),
     "pose_weight": (FloatProperty, "Keep Pose", dict(
         min=0.0, soft_max=10.0, step=10, precision=2,
@@ -89,6 +93,8 @@ class CVTFitSettings(bpy.types.PropertyGroup):
 _GROUP_OPTIONS = {"smooth_weights", "segmentation", "group_prefix", "keep_other_groups"}  # only mean something when groups are written
 _PAPER_OPTIONS = {"gamma", "keep_shape"}  # only mean something for the paper's energy
 _CENTRING_OPTIONS = {"pose_weight", "cell_reach"}  # only for the centring fit
+_MOVING_OPTIONS = {"model", "pose_weight", "align", "mirror", "cell_reach", "gamma", "keep_shape"}  # only when
+                                                                                                   # bones move
 
 
 def draw_options(layout, owner):
@@ -98,5 +104,6 @@ def draw_options(layout, owner):
         row = layout.row()
         row.prop(owner, name)
         row.enabled = (owner.write_groups or name not in _GROUP_OPTIONS) and \
+            (owner.move_bones or name not in _MOVING_OPTIONS) and \
             (owner.model == 'PAPER' or name not in _PAPER_OPTIONS) and \
             (owner.model == 'CENTRING' or name not in _CENTRING_OPTIONS)

@@ -77,7 +77,22 @@ def read_bones(armature, meshes=()):
         deform=[bone.use_deform for bone in bones],
         selected=[bone_selected(armature, bone) for bone in bones],
         matrix=np.array(armature.matrix_world, dtype=np.float64),
-        group_weights=group_weights(meshes, {bone.name for bone in bones}))
+        group_weights=group_weights(meshes, {bone.name for bone in bones}),
+        rigify_types=rigify_types(armature))
+
+
+def rigify_types(armature):
+    """The Rigify rig type of each pose bone that starts a rig, on a Rigify metarig (empty for other armatures).
+    Read as the custom properties Rigify stores, so that a metarig is known whether Rigify is enabled or not; the
+    rig Rigify generates keeps the types on its ORG- bones and is told apart by its rig_id."""
+    if armature.data.get("rig_id") is not None:
+        return {}
+    found = {}
+    for pose_bone in armature.pose.bones if armature.pose else ():
+        kind = pose_bone.get("rigify_type")
+        if isinstance(kind, str) and kind:
+            found[pose_bone.name] = kind
+    return found
 
 
 def bone_selected(armature, bone):

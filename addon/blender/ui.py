@@ -7,7 +7,7 @@ from ..core.errors import FitError
 from ..core.options import FitOptions
 from .operator import OBJECT_OT_cvt_fit_armature
 from .properties import draw_options
-from .scene_read import pick_armature
+from .scene_read import pick_armature, rigify_types
 
 
 class VIEW3D_PT_cvt_fit(bpy.types.Panel):
@@ -22,11 +22,13 @@ class VIEW3D_PT_cvt_fit(bpy.types.Panel):
         draw_options(layout.column(), settings)
         meshes = [obj for obj in context.selected_objects if obj.type == 'MESH']
         try:
-            armature = pick_armature(context).name
+            armature = pick_armature(context)
         except FitError:
-            armature = "no armature"
-        layout.label(text=f"{armature}, {len(meshes)} mesh{'es' if len(meshes) != 1 else ''}",
-                     icon='ARMATURE_DATA')
+            armature = None
+        layout.label(text=f"{armature.name if armature else 'no armature'}, {len(meshes)} "
+                          f"mesh{'es' if len(meshes) != 1 else ''}", icon='ARMATURE_DATA')
+        if armature is not None and rigify_types(armature):
+            layout.label(text="Rigify metarig: its bones only; then weight the generated rig", icon='INFO')
         operator = layout.operator(OBJECT_OT_cvt_fit_armature.bl_idname, icon='BONE_DATA')
         for name in FitOptions.names():
             setattr(operator, name, getattr(settings, name))

@@ -11,6 +11,7 @@ MAX_ITERATIONS = 200      # L-BFGS iterations per round, fit_bones' default
 
 @dataclass
 class FitOptions:
+    move_bones: bool = True        # fit the bones; off: keep them and only write the vertex groups (weights only)
     model: str = "CENTRING"        # CENTRING: centre the bones, keep the rig's shape; PAPER: the paper's energy
     pose_weight: float = 0.0       # CENTRING: how firmly the armature keeps its pose as a whole (0: limbs may turn)
     align: bool = False            # first move the armature as a whole into the meshes (an armature placed far off)
@@ -39,7 +40,7 @@ class FitOptions:
 
     def engine_arguments(self):
         """Keyword arguments of graphcvt.fit_bones that these options set."""
-        return {"model": self.model.lower(), "segmentation": self.segmentation.lower(),
+        return {"move_joints": bool(self.move_bones), "model": self.model.lower(), "segmentation": self.segmentation.lower(),
                 "pose_weight": float(self.pose_weight), "align": bool(self.align), "mirror": bool(self.mirror),
                 "cell_reach": float(self.cell_reach),
                 "gamma": float(self.gamma),

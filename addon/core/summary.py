@@ -2,8 +2,12 @@
 """What one fit did, as the status-bar line and as a JSON-ready report entry."""
 
 
-def summary_line(result, mesh_count):
-    return (f"Fitted {len(result['bone_names'])} bones into {mesh_count} mesh{'es' if mesh_count != 1 else ''}: "
+def summary_line(result, mesh_count, moved=True):
+    meshes = f"{mesh_count} mesh{'es' if mesh_count != 1 else ''}"
+    if not moved:
+        return (f"Weighted {meshes} to {len(result['bone_names'])} bones (bones kept where they are): "
+                f"{result['seconds']:.2f} s")
+    return (f"Fitted {len(result['bone_names'])} bones into {meshes}: "
             f"{len(result['samples'])} samples, {result['iterations']} iterations, "
             f"energy {result['energy']:.4g}, {result['seconds']:.2f} s")
 

@@ -11,7 +11,7 @@ summary = module("core.summary")
 
 
 def test_options_read_from_any_object_with_the_same_attribute_names():
-    chosen = dict(model="PAPER", pose_weight=2.0, align=True, mirror=False, cell_reach=0.03, gamma=0.5, keep_shape=True, sampling=0.01,
+    chosen = dict(move_bones=False, model="PAPER", pose_weight=2.0, align=True, mirror=False, cell_reach=0.03, gamma=0.5, keep_shape=True, sampling=0.01,
                   bones="SELECTED", write_groups=False, smooth_weights=False, segmentation="CELLS",
                   group_prefix="DEF-", bind=False, keep_other_groups=False)
     read = options.FitOptions.from_object(types.SimpleNamespace(**chosen, unrelated=1))
@@ -19,7 +19,7 @@ def test_options_read_from_any_object_with_the_same_attribute_names():
     arguments = read.engine_arguments()
     assert arguments["model"] == "paper" and arguments["pose_weight"] == 2.0 and arguments["gamma"] == 0.5
     assert arguments["keep_rest_shape"] is True and arguments["segmentation"] == "cells" and arguments["align"] is True
-    assert arguments["mirror"] is False and arguments["cell_reach"] == 0.03
+    assert arguments["mirror"] is False and arguments["cell_reach"] == 0.03 and arguments["move_joints"] is False
     assert arguments["h_fraction"] == 0.01 and arguments["h"] is None
 
 
@@ -32,6 +32,8 @@ def test_status_line_names_bones_samples_iterations_energy_seconds():
     assert summary.summary_line(RESULT, 1) == \
         "Fitted 2 bones into 1 mesh: 37 samples, 12 iterations, energy 0.01235, 1.50 s"
     assert "into 3 meshes" in summary.summary_line(RESULT, 3)
+    assert summary.summary_line(RESULT, 2, moved=False) == \
+        "Weighted 2 meshes to 2 bones (bones kept where they are): 1.50 s"
 
 
 def test_report_entry_is_plain_json():

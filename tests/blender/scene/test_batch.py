@@ -59,6 +59,24 @@ def test_batch_fits_a_saved_file_and_writes_a_report(chick_file, tmp_path):
     bpy.ops.wm.read_homefile(use_empty=True)
 
 
+def test_batch_weights_only_keeps_the_saved_bones(chick_file, tmp_path):
+    blend, saved = chick_file
+    output, report = tmp_path / "weighted.blend", tmp_path / "report.json"
+    completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", "--weights-only",
+                          "--output", output, "--report", report)
+    assert completed.returncode == 0, completed.stderr
+    assert "Weighted 1 mesh to" in completed.stdout
+    entry, = json.loads(report.read_text())["armatures"]
+    assert entry["iterations"] == 0
+    bpy.ops.wm.open_mainfile(filepath=str(output))
+    armature, mesh = bpy.data.objects["Armature"], bpy.data.objects["Icosphere"]
+    assert all(np.array_equal(saved[name][k], ends[k]) for name, ends in bs.world_ends(armature).items()
+               for k in range(2))
+    weights = bs.group_memberships(mesh)
+    bs.assert_blended(weights[:, np.array([group.name in entry["fitted_bones"] for group in mesh.vertex_groups])])
+    bpy.ops.wm.read_homefile(use_empty=True)
+
+
 def test_batch_all_from_the_installed_addon(chick_file, tmp_path, addon):
     blend, _ = chick_file
     report = tmp_path / "report.json"
@@ -74,6 +92,7 @@ def test_batch_all_from_the_installed_addon(chick_file, tmp_path, addon):
     (["--armature", "Armature", "--mesh", "Armature"], "'Armature' is not a mesh"),
     (["--armature", "Armature", "--gamma", "-1"], "--gamma must be >= 0"),
     (["--armature", "Armature", "--bogus"], "unrecognized arguments: --bogus"),
+    (["--armature", "Armature", "--weights-only", "--no-groups"], "--weights-only writes vertex groups only"),
 ])
 def test_a_bad_argument_exits_non_zero_with_one_line(chick_file, tmp_path, arguments, message):
     blend, _ = chick_file

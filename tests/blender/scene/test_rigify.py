@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Rigify's basic human metarig fitted into a bundled human, then generated."""
 
+import types
+
 import addon_utils
 import bpy
 import mathutils
@@ -125,3 +127,104 @@ def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene):
     points = np.array([end for name in fitted for end in ends[name]])
     outside = [name for name, w in zip(fitted, bs.winding_numbers(points, V, T).reshape(-1, 2)) if (w < 0.5).any()]
     assert not outside, f"bone ends outside the mesh: {outside}"
+
+
+def test_a_metarig_in_one_click_then_its_generated_rig_weighted(empty_scene):
+    """With the add-on's defaults a metarig is fitted and nothing else is written: its bones are not the deform bones
+    of the rig it generates (DEF-..., the upper arms and legs split in two), so groups named for them, or the body
+    bound to it, would deform nothing. Rigify's heel pivots (heel.02, laid across the back of the foot on the floor)
+    are not fitted: they follow their feet. The generated rig, fitted with Move Bones off, keeps its bones and
+    weights the body to all of its deform bones, the second segments too, and binds it: posing its left arm moves
+    the left arm's vertices, not the rest."""
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
+    for bone in metarig.data.bones:
+        bone.select = False  # the defaults fit the deform bones, whatever the selection
+    own_groups = {group.name for group in body.vertex_groups}
+    start = bs.world_ends(metarig)
+    bs.select([body, metarig], metarig)
+    assert bpy.ops.object.cvt_fit_armature() == {"FINISHED"}
+    ends = bs.world_ends(metarig)
+    assert {group.name for group in body.vertex_groups} == own_groups
+    assert not any(m.type == 'ARMATURE' for m in body.modifiers) and body.parent is None
+    for side in ("L", "R"):
+        foot, heel = f"foot.{side}", f"heel.02.{side}"
+        assert not np.allclose(ends[foot], start[foot])  # fitted
+        # the foot's similarity (minimal rotation, uniform scale) takes the heel's old ends to its new ones
+        old, new = start[foot][1] - start[foot][0], ends[foot][1] - ends[foot][0]
+        scale = np.linalg.norm(new) / np.linalg.norm(old)
+        for k in range(2):
+            np.testing.assert_allclose(np.linalg.norm(ends[heel][k] - ends[foot][0]),
+                                       scale * np.linalg.norm(start[heel][k] - start[foot][0]), rtol=1e-5)
+
+    bs.select([metarig], metarig)
+    assert bpy.ops.pose.rigify_generate() == {'FINISHED'}
+    rig = metarig.data.rigify_target_rig
+    rest = bs.world_ends(rig)
+    V0 = bs.world_vertices([body])[0]
+    bs.select([body, rig], rig)
+    assert bpy.ops.object.cvt_fit_armature(move_bones=False) == {"FINISHED"}
+    assert all(np.array_equal(rest[name][k], end[k]) for name, end in bs.world_ends(rig).items() for k in range(2))
+    deform = {bone.name for bone in rig.data.bones if bone.use_deform}
+    weights = bs.group_memberships(body)
+    holding = {group.name for group, used in zip(body.vertex_groups, (weights > 0).any(axis=0)) if used}
+    assert deform <= holding and {"DEF-upper_arm.L.001", "DEF-thigh.R.001", "DEF-forearm.L.001"} <= deform
+    in_deform = np.array([group.name in deform for group in body.vertex_groups])
+    assert (weights[:, in_deform].sum(axis=1) > 0).all()  # every vertex follows the generated rig
+    assert any(m.type == 'ARMATURE' and m.object == rig for m in body.modifiers) and body.parent == rig
+
+    rig.pose.bones["upper_arm_parent.L"]["IK_FK"] = 1.0  # FK
+    control = rig.pose.bones["upper_arm_fk.L"]
+    control.rotation_mode = 'XYZ'
+    control.rotation_euler = (0, 0, np.radians(60))
+    bpy.context.view_layer.update()
+    moved = np.linalg.norm(bs.world_vertices([body])[0] - V0, axis=1)
+    shoulder = bs.world_ends(rig)["DEF-upper_arm.L"][0]
+    arm, other_side = V0[:, 0] > shoulder[0] + 0.05 * (V0[:, 0].max() - shoulder[0]), V0[:, 0] < 0
+    height = V0[:, 2].max() - V0[:, 2].min()
+    assert np.median(moved[arm]) > 0.1 * height
+    assert moved[other_side].max() < 1e-3 * height  # no vertex right of the middle follows the left arm
+
+
+def test_weights_only_is_refused_on_a_metarig_and_with_no_groups(empty_scene):
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
+    bs.select([body, metarig], metarig)
+    start = bs.world_ends(metarig)
+    groups = len(body.vertex_groups)
+    with pytest.raises(RuntimeError, match="is a Rigify metarig: generate its rig"):
+        bpy.ops.object.cvt_fit_armature(move_bones=False)
+    with pytest.raises(RuntimeError, match="nothing to do: Move Bones and Vertex Groups are both off"):
+        bpy.ops.object.cvt_fit_armature(move_bones=False, write_groups=False)
+    assert all(np.array_equal(start[n][k], e[k]) for n, e in bs.world_ends(metarig).items() for k in range(2))
+    assert len(body.vertex_groups) == groups
+
+
+class _Layout:
+    """Enough of bpy.types.UILayout for the panel's draw, recording the labels."""
+
+    def __init__(self, labels):
+        self.labels = labels
+
+    def __getattr__(self, name):  # column, row: more of the same
+        return lambda *args, **kwargs: self
+
+    def __setattr__(self, name, value):
+        if name == "labels":
+            object.__setattr__(self, name, value)
+
+    def label(self, text="", icon='NONE'):
+        self.labels.append(text)
+
+    def operator(self, *args, **kwargs):
+        return types.SimpleNamespace()
+
+
+def test_the_panel_says_a_metarig_is_fitted_alone(empty_scene, addon):
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
+    bpy.ops.object.armature_add()
+    plain = bpy.context.active_object
+    for armature, said in ((metarig, True), (plain, False)):
+        bs.select([body, armature], armature)
+        labels = []
+        addon.blender.ui.VIEW3D_PT_cvt_fit.draw(types.SimpleNamespace(layout=_Layout(labels)), bpy.context)
+        assert labels[0] == f"{armature.name}, 1 mesh"
+        assert any(label.startswith("Rigify metarig: its bones only") for label in labels) == said

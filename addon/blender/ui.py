@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The sidebar panel (tab "CVT Fit") and the Object menu entry."""
+"""The sidebar panel (tab "CVT Fit"), the Object menu entry, and one in Object > Parent beside Blender's "With
+Automatic Weights": the weights alone (Move Bones off), which hold on meshes of many pieces."""
 
 import bpy
 
@@ -37,3 +38,10 @@ class VIEW3D_PT_cvt_fit(bpy.types.Panel):
 def draw_menu_entry(self, context):
     self.layout.separator()
     self.layout.operator(OBJECT_OT_cvt_fit_armature.bl_idname, icon='BONE_DATA')
+
+
+def draw_parent_entry(self, context):
+    self.layout.separator()
+    operator = self.layout.operator(OBJECT_OT_cvt_fit_armature.bl_idname, text="Armature Deform With CVT Weights",
+                                    icon='BONE_DATA')
+    operator.move_bones = False

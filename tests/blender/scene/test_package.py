@@ -3,6 +3,7 @@
 
 import sys
 import tomllib
+import types
 import zipfile
 from pathlib import Path
 
@@ -41,6 +42,7 @@ def test_operator_panel_and_menu_are_registered(addon):
     panel = bpy.types.VIEW3D_PT_cvt_fit
     assert panel.bl_category == "CVT Fit" and panel.bl_region_type == 'UI'
     assert addon.blender.ui.draw_menu_entry in bpy.types.VIEW3D_MT_object._dyn_ui_initialize()
+    assert addon.blender.ui.draw_parent_entry in bpy.types.VIEW3D_MT_object_parent._dyn_ui_initialize()
     settings = bpy.context.scene.cvt_fit
     assert (settings.model, settings.pose_weight) == ('CENTRING', 0.0)
     assert (settings.gamma, settings.sampling) == (pytest.approx(0.02), pytest.approx(0.02))
@@ -48,3 +50,21 @@ def test_operator_panel_and_menu_are_registered(addon):
     assert not settings.keep_shape
     assert (settings.write_groups, settings.group_prefix, settings.bind, settings.keep_other_groups) == \
         (True, "", True, True)
+
+
+def test_object_parent_menu_offers_the_weights_alone(addon):
+    """Beside Blender's "With Automatic Weights": the operator with Move Bones off."""
+    called = []
+
+    class Layout:
+        def separator(self):
+            pass
+
+        def operator(self, idname, **settings):
+            called.append((idname, settings, types.SimpleNamespace()))
+            return called[-1][2]
+
+    addon.blender.ui.draw_parent_entry(types.SimpleNamespace(layout=Layout()), bpy.context)
+    (idname, settings, operator), = called
+    assert idname == "object.cvt_fit_armature" and "CVT Weights" in settings["text"]
+    assert operator.move_bones is False

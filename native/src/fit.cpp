@@ -329,6 +329,20 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   const Energy final_energy = evaluate_energy(domain, joints, E, samples, options.gamma, options.method,
                                               options.threads, options.keep_rest_shape ? &rest : nullptr);
   const Points P = sample_positions(joints, E, samples);
+  if (!joints_moved && domain.tree) {
+    // A segmentation of bones where they are takes them anywhere. With most of them outside the mesh (an armature
+    // left beside the character) each vertex goes to whichever is nearest: say so. (A rig's helpers, pole targets
+    // and roots, often lie outside; the bundled human's 13 of 42.)
+    std::vector<bool> reaches_inside(E.rows(), false);
+    for (std::size_t k = 0; k < samples.size(); ++k)
+      if (domain.tree->winding_number(domain.corners, P.row(k).transpose()) != 0)
+        reaches_inside[samples.edge[k]] = true;
+    const auto outside = std::count_if(labelling.begin(), labelling.end(), [&](int e) { return !reaches_inside[e]; });
+    if (2 * outside > static_cast<std::ptrdiff_t>(labelling.size()))
+      result.warnings.push_back(std::to_string(outside) + " of " + std::to_string(labelling.size()) +
+                                " bones lie wholly outside the mesh: the vertices go to the nearest bones, which may "
+                                "not be theirs (is the armature placed on the character?)");
+  }
   result.joints = joints_moved ? units.revert(joints) : X;  // unmoved: the caller's bits, not a round trip
   result.samples = units.revert(P);
   result.sample_edge = samples.edge;

@@ -237,6 +237,24 @@ def test_weights_only_keeps_every_bone_in_either_model(character):
     np.testing.assert_array_equal(by_model["paper"]["vertex_weights"], by_model["centring"]["vertex_weights"])
 
 
+def test_weights_only_says_when_most_bones_lie_outside_the_mesh(character):
+    """An armature left beside the character still gets its groups, from whichever bones are nearest, with a
+    warning; the artist's rig where it stands (13 of its 42 bones, helpers and ends, lie outside) gets none."""
+    mesh, rig = character
+    V, T = graphcvt.read_mesh(str(mesh))
+    joints = json.loads(rig.read_text())["joints"]
+    shift = np.array([0.3 * np.linalg.norm(V.max(0) - V.min(0)), 0, 0])
+
+    def warnings(offset):
+        bones = [dict(name=j["name"], parent=None if j["parent"] is None else joints[j["parent"]]["name"],
+                      head=list(np.add(j["head"], offset)), tail=list(np.add(j["tail"], offset))) for j in joints]
+        return graphcvt.fit_bones(V, T, bones, move_joints=False, threads=1)["warnings"]
+
+    assert not any("outside the mesh" in w for w in warnings(0 * shift))
+    assert "33 of 42 bones lie wholly outside the mesh: the vertices go to the nearest bones, which may not be " \
+           "theirs (is the armature placed on the character?)" in warnings(shift)
+
+
 def test_align_first_survives_a_trial_step_that_collapses_a_segment(character):
     """The paper's Align First (axis scales exp(s) and a translation) from the bundled rig shifted 0.7 of the diagonal
     along x: an L-BFGS trial step shrinks a scale until two joints coincide. That step is refused and the best joints

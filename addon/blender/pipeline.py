@@ -3,7 +3,7 @@
 prepare (read and check everything, change nothing), the engine run (core.fit_job), finish (check the result,
 compute what to write, then write it; on any failure put back what was written)."""
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -12,6 +12,7 @@ from ..core.bones import ArmatureBones
 from ..core.errors import FitError
 from ..core.fit_job import FitJob
 from ..core.groups import group_members
+from ..core.metarig import heel_pivots, metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
 from ..core.summary import report_entry, summary_line
@@ -50,33 +51,10 @@ def prepare(context, armature, meshes, options):
     if options.bones == "DEFORM" and bones.helpers():
         left_out = "not fitted" + (" (they follow their parents)" if options.move_bones else ", given no group")
         notes.append(f"{left_out}, weighted by less than one vertex's worth: {', '.join(bones.helpers())}")
-    if options.bones == "DEFORM" and bones.pivots():
-        notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): {', '.join(bones.pivots())}")
+    if options.bones == "DEFORM" and heel_pivots(bones):
+        notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): {', '.join(heel_pivots(bones))}")
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, notes=notes)
-
-
-def metarig_options(name, bones, options):
-    """A Rigify metarig's bones are not the deform bones of the rig it generates (DEF-..., the limbs split into
-    segments): groups named for them, or meshes bound to the metarig, deform nothing once the rig is generated.
-    So on a metarig the fit writes the bones alone, unless Group Prefix names the groups, and never binds.
-
-    @return (the options to use, notes for the report)
-    @throws FitError when only groups are asked of a metarig"""
-    if not bones.is_metarig():
-        return options, []
-    if not options.move_bones:
-        raise FitError(f"'{name}' is a Rigify metarig: generate its rig, then weight the meshes to that rig "
-                       f"(Move Bones off)")
-    notes = []
-    if options.write_groups and not options.group_prefix:
-        notes.append("Rigify metarig: no vertex groups written (its bones do not deform); generate the rig, then "
-                     "fit the generated rig with Move Bones off to weight the meshes to its DEF- bones")
-        options = replace(options, write_groups=False)
-    if options.bind:
-        notes.append("Rigify metarig: the meshes were not bound to it (bind the rig it generates)")
-        options = replace(options, bind=False)
-    return options, notes
 
 
 def engine_result(job):

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import FitError
+from .metarig import heel_pivots
 from .transforms import transform_points
 
 # Blender removes bones shorter than this when it leaves edit mode (armature_from_edit), in armature units.
@@ -16,11 +17,6 @@ MIN_BONE_LENGTH = 1e-6
 # vertex's worth is a helper weighted by a trace (a floor root): fitted, it draws the rig towards it (the
 # Stegosaurus's floor root, between its legs: 1.78% -> 8.16% of the diagonal, docs/accuracy.md). Its parent carries it.
 HELPER_WEIGHT = 1.0
-
-# Rigify's leg rig (rigify/rigs/limbs/leg.py, find_org_bones) takes the foot's first child that is unconnected,
-# has no children and starts no rig of its own as the heel's pivot marker (heel.02): a foot-roll pivot laid across
-# the back of the foot on the floor, not a bone that deforms. Fitted, it would be centred in the heel.
-RIGIFY_LEG = "limbs.leg"
 
 
 @dataclass
@@ -45,28 +41,6 @@ class ArmatureBones:
     def is_metarig(self):
         return bool(self.rigify_types)
 
-    def pivots(self):
-        """A Rigify metarig's heel pivot markers (RIGIFY_LEG), which 'DEFORM' leaves out: they follow their foot."""
-        children = {name: [] for name in self.names}
-        for name, parent in zip(self.names, self.parents):
-            if parent is not None:
-                children[parent].append(name)
-        connected = dict(zip(self.names, self.connected))
-        found = []
-        for base, kind in self.rigify_types.items():
-            if kind != RIGIFY_LEG or base not in children:
-                continue
-            chain = [base]  # thigh, shin, foot: the base and its single connected children (Rigify's chain)
-            while len(chain) < 3:
-                following = [child for child in children[chain[-1]] if connected[child]]
-                if len(following) != 1:
-                    break
-                chain.append(following[0])
-            if len(chain) == 3:
-                found += [child for child in children[chain[2]] if not connected[child] and not children[child]
-                          and child not in self.rigify_types][:1]
-        return found
-
     def helpers(self):
         """The deform bones that 'DEFORM' leaves out: their groups add up to less than HELPER_WEIGHT, where some
         deform bone's add up to that much (the meshes are weighted to this armature)."""
@@ -79,7 +53,7 @@ class ArmatureBones:
         """Which bones the user asks to fit: every bone but the helpers ('DEFORM') or the selected ones
         ('SELECTED'). The engine fits a bone only if it is also a deform bone of non-zero length."""
         if which == "DEFORM":
-            left_out = set(self.helpers()) | set(self.pivots())
+            left_out = set(self.helpers()) | set(heel_pivots(self))
             return [name not in left_out for name in self.names]
         if which == "SELECTED":
             return list(self.selected)

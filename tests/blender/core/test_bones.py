@@ -79,27 +79,3 @@ def test_deform_leaves_out_a_helper_the_meshes_weight_by_a_trace():
     bones.group_weights = {}
     assert bones.helpers() == []
 
-
-def leg(rigify_types, heel_children=False):
-    """A Rigify-like leg: thigh -> shin -> foot -> toe (connected) and the heel, an unconnected child of the foot."""
-    names = ["thigh", "shin", "foot", "toe", "heel"] + (["spur"] if heel_children else [])
-    parents = [None, "thigh", "shin", "foot", "foot"] + (["heel"] if heel_children else [])
-    count = len(names)
-    return bones_module.ArmatureBones(
-        names=names, parents=parents, heads=np.zeros((count, 3)), tails=np.ones((count, 3)),
-        connected=[False, True, True, True, False] + ([False] if heel_children else []), deform=[True] * count,
-        selected=[True] * count, matrix=np.eye(4), rigify_types=rigify_types)
-
-
-def test_deform_leaves_out_rigify_heel_pivots_of_leg_rigs_only():
-    """Rigify's leg rig takes the foot's unconnected leaf child as its heel pivot (rigify/rigs/limbs/leg.py): the
-    defaults leave it out, the user's selection does not; another rig type, a heel with children of its own, or an
-    armature that is no metarig has none."""
-    metarig = leg({"thigh": "limbs.leg"})
-    assert metarig.is_metarig() and metarig.pivots() == ["heel"]
-    assert [b["fit"] for b in metarig.engine_bones("DEFORM")] == [True, True, True, True, False]
-    assert all(b["fit"] for b in metarig.engine_bones("SELECTED"))
-    assert leg({"thigh": "limbs.paw"}).pivots() == []
-    assert leg({"thigh": "limbs.leg"}, heel_children=True).pivots() == []
-    plain = leg({})
-    assert not plain.is_metarig() and plain.pivots() == [] and all(b["fit"] for b in plain.engine_bones("DEFORM"))

@@ -83,13 +83,14 @@ def read_bones(armature, meshes=()):
 
 def rigify_types(armature):
     """The Rigify rig type of each pose bone that starts a rig, on a Rigify metarig (empty for other armatures).
-    Read as the custom properties Rigify stores, so that a metarig is known whether Rigify is enabled or not; the
-    rig Rigify generates keeps the types on its ORG- bones and is told apart by its rig_id."""
+    Read through Rigify's property where it is registered, else as the custom property it is stored in (Blender
+    before 5.0 shows it there even with Rigify disabled); the rig Rigify generates keeps the types on its ORG-
+    bones and is told apart by its rig_id."""
     if armature.data.get("rig_id") is not None:
         return {}
     found = {}
     for pose_bone in armature.pose.bones if armature.pose else ():
-        kind = pose_bone.get("rigify_type")
+        kind = getattr(pose_bone, "rigify_type", None) or pose_bone.get("rigify_type")
         if isinstance(kind, str) and kind:
             found[pose_bone.name] = kind
     return found

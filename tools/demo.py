@@ -11,7 +11,8 @@ mesh to the generated rig's deform bones (Move Bones off) and binds it.
 --rig own: the character's own skeleton, scaled 0.8 and shifted, is fitted back (its bones that carry weight; the
 others follow them); the report gives the mean joint error before and after against the file's own rig (blender_scene.REFIT_OPTIONS).
 
-Writes OUT/fitted.blend, OUT/report.json and OUT/fitted.png (mesh and fitted bones, front and side), and the
+Writes OUT/fitted.blend, OUT/report.json, OUT/fitted.png (mesh and fitted bones, front and side), with the metarig
+OUT/weights.png (the generated rig's groups, and the mesh posed by it: docs/metarig_weights.png), and the
 packaged add-on it ran (OUT/addon, made by tools/build_addon.py from the build). The scene set-up is the Blender
 tests' own (tests/blender/scene/blender_scene.py)."""
 
@@ -24,6 +25,7 @@ from pathlib import Path
 
 import addon_utils
 import bpy
+import numpy as np
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "tests" / "blender" / "scene"))
@@ -83,6 +85,52 @@ def picture(path, body, armature, fitted_names, title, reference=None):
     plt.close(figure)
 
 
+def weights_picture(path, body, rig, title):
+    """The mesh's triangles coloured by the deform bone its first vertex weighs most, front and side at rest, and
+    front with the generated rig's FK arms lowered and its left forearm bent: the groups follow the parts, and the
+    mesh follows the rig."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import PolyCollection
+    weights = bs.group_memberships(body)
+    deform = [group.name in rig.data.bones and rig.data.bones[group.name].use_deform for group in body.vertex_groups]
+    weights[:, ~np.array(deform)] = 0
+    heaviest = weights.argmax(axis=1)
+    palette = plt.get_cmap("tab20")
+    V, T = bs.world_vertices([body])
+    colours = palette(heaviest[T[:, 0]] % 20)
+    pose = rig.pose.bones
+    for side, turn in (("L", -40), ("R", 40)):  # about the FK controls' own X and Z, which lie oblique: down
+        pose[f"upper_arm_parent.{side}"]["IK_FK"] = 1.0
+        pose[f"upper_arm_fk.{side}"].rotation_mode = 'XYZ'
+        pose[f"upper_arm_fk.{side}"].rotation_euler = (np.radians(-40), 0, np.radians(turn))
+    pose["forearm_fk.L"].rotation_mode = 'XYZ'
+    pose["forearm_fk.L"].rotation_euler = (np.radians(70), 0, 0)
+    bpy.context.view_layer.update()
+    posed = bs.world_vertices([body])[0]
+    for side in ("L", "R"):
+        pose[f"upper_arm_fk.{side}"].rotation_euler = (0, 0, 0)
+    pose["forearm_fk.L"].rotation_euler = (0, 0, 0)
+    bpy.context.view_layer.update()
+    figure, axes = plt.subplots(1, 3, figsize=(15, 6), gridspec_kw={"width_ratios": [2.2, 1, 2.2]})
+    for axis, points, (i, j), view in zip(axes, (V, V, posed), ((0, 2), (1, 2), (0, 2)),
+                                          ("front", "side", "posed: FK arms lowered, left forearm bent")):
+        order = np.argsort(-points[T].mean(axis=1)[:, 1 if view != "side" else 0])  # far triangles first
+        if view == "side":
+            order = np.argsort(points[T].mean(axis=1)[:, 0])
+        axis.add_collection(PolyCollection(points[T[order]][:, :, [i, j]], facecolors=colours[order],
+                                           edgecolors="0.3", linewidths=0.1))
+        axis.set_aspect("equal")
+        axis.autoscale()
+        axis.set_title(view)
+        axis.axis("off")
+    figure.suptitle(title, fontsize=10)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
 def main():
     arguments = parse_arguments()
     out = arguments.out.resolve()
@@ -117,10 +165,12 @@ def main():
         weights = addon.core.options.FitOptions(move_bones=False)
         report["weights"], line = addon.blender.pipeline.fit(bpy.context, rig, [body], weights)
         print(f"demo: {line}")
+        weights_picture(out / "weights.png", body, rig, f"{arguments.character.stem}: the generated rig's groups: {line}")
         report["generated_rig"] = rig.name
     bpy.ops.wm.save_as_mainfile(filepath=str(out / "fitted.blend"), check_existing=False)
     (out / "report.json").write_text(json.dumps(report, indent=2) + "\n")
-    print(f"demo: wrote {out / 'fitted.blend'}, {out / 'report.json'}, {out / 'fitted.png'}")
+    print(f"demo: wrote {out / 'fitted.blend'}, {out / 'report.json'}, {out / 'fitted.png'}"
+          + (f", {out / 'weights.png'}" if arguments.rig == "metarig" else ""))
 
 
 if __name__ == "__main__":

@@ -53,6 +53,21 @@ def load_addon(build_dir, out):
     return cvt_armature_fit
 
 
+def framed(axis, view):
+    axis.set_aspect("equal")
+    axis.autoscale()
+    axis.set_title(view)
+    axis.axis("off")
+
+
+def saved(figure, path, title):
+    import matplotlib.pyplot as plt
+    figure.suptitle(title, fontsize=10)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
+
+
 def picture(path, body, armature, fitted_names, title, reference=None):
     """Mesh edges and bones projected front (XZ) and side (YZ): fitted bones solid, the bones that follow them
     dotted, the file's own rig dashed grey; blue left (.L), red right (.R)."""
@@ -75,14 +90,8 @@ def picture(path, body, armature, fitted_names, title, reference=None):
             axis.plot([head[i], tail[i]], [head[j], tail[j]], color=colour, lw=2,
                       ls="-" if name in fitted_names else ":")
             axis.plot([head[i]], [head[j]], "o", color=colour, ms=3)
-        axis.set_aspect("equal")
-        axis.autoscale()
-        axis.set_title(view)
-        axis.axis("off")
-    figure.suptitle(title, fontsize=10)
-    figure.tight_layout()
-    figure.savefig(path, dpi=110)
-    plt.close(figure)
+        framed(axis, view)
+    saved(figure, path, title)
 
 
 def weights_picture(path, body, rig, title):
@@ -116,19 +125,12 @@ def weights_picture(path, body, rig, title):
     figure, axes = plt.subplots(1, 3, figsize=(15, 6), gridspec_kw={"width_ratios": [2.2, 1, 2.2]})
     for axis, points, (i, j), view in zip(axes, (V, V, posed), ((0, 2), (1, 2), (0, 2)),
                                           ("front", "side", "posed: FK arms lowered, left forearm bent")):
-        order = np.argsort(-points[T].mean(axis=1)[:, 1 if view != "side" else 0])  # far triangles first
-        if view == "side":
-            order = np.argsort(points[T].mean(axis=1)[:, 0])
+        depth = points[T].mean(axis=1)[:, 0] if view == "side" else -points[T].mean(axis=1)[:, 1]
+        order = np.argsort(depth)  # far triangles first (the views look along +y and -x)
         axis.add_collection(PolyCollection(points[T[order]][:, :, [i, j]], facecolors=colours[order],
                                            edgecolors="0.3", linewidths=0.1))
-        axis.set_aspect("equal")
-        axis.autoscale()
-        axis.set_title(view)
-        axis.axis("off")
-    figure.suptitle(title, fontsize=10)
-    figure.tight_layout()
-    figure.savefig(path, dpi=110)
-    plt.close(figure)
+        framed(axis, view)
+    saved(figure, path, title)
 
 
 def main():

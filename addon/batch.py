@@ -45,9 +45,11 @@ def parse_arguments(argv):
                         help="centring: centre the bones keeping the rig's shape (default); paper: the CVT energy")
     parser.add_argument("--pose-weight", type=float, default=0.0,
                         help="centring: how firmly the rig keeps its pose as a whole (default 0: limbs may turn)")
-    parser.add_argument("--align", action="store_true",
-                        help="first move the rig as a whole into the meshes (one that starts far off; one that "
-                             "faces across them is turned a quarter about Z first)")
+    placing = parser.add_mutually_exclusive_group()
+    placing.add_argument("--align", action="store_true",
+                         help="first move the rig as a whole into the meshes (one that faces across them is turned "
+                              "a quarter about Z first); default: only where it stands clearly off them")
+    placing.add_argument("--no-align", action="store_true", help="never move the rig as a whole first")
     parser.add_argument("--cell-reach", type=float, default=0.0,
                         help="centring: cut each bone's cells to this far across it, a fraction of the size "
                              "(default 0: whole cells; 0.03 for a rig that already stands about right)")
@@ -147,11 +149,11 @@ def main(argv):
     pipeline = import_module(".blender.pipeline", package.__name__)
     options_module = import_module(".core.options", package.__name__)
     options = options_module.FitOptions(
-        move_bones=not arguments.weights_only, model=arguments.model.upper(), pose_weight=arguments.pose_weight, align=arguments.align, mirror=not arguments.no_mirror, cell_reach=arguments.cell_reach,
-        gamma=arguments.gamma,
-        keep_shape=arguments.keep_shape, sampling=arguments.sampling, bones=arguments.bones.upper(),
-        write_groups=not arguments.no_groups, smooth_weights=not arguments.hard_weights,
-        segmentation=arguments.segmentation.upper(),
+        move_bones=not arguments.weights_only, model=arguments.model.upper(), pose_weight=arguments.pose_weight,
+        align="ON" if arguments.align else "OFF" if arguments.no_align else "AUTO", mirror=not arguments.no_mirror,
+        cell_reach=arguments.cell_reach, gamma=arguments.gamma, keep_shape=arguments.keep_shape,
+        sampling=arguments.sampling, bones=arguments.bones.upper(), write_groups=not arguments.no_groups,
+        smooth_weights=not arguments.hard_weights, segmentation=arguments.segmentation.upper(),
         group_prefix=arguments.group_prefix, bind=not arguments.no_bind,
         keep_other_groups=not arguments.drop_other_groups)
     context = bpy.context

@@ -3,13 +3,14 @@
 artist's joints (docs/accuracy.md, "Metarig cases"): the add-on's main job, measured.
 
     blender --background --factory-startup --python tools/metarig_cases.py -- [--build-dir build] [--data DIR]
-            [--set OPTION=VALUE ...] [--json OUT.json] [NAME ...]
+            [--set OPTION=VALUE ...] [--as-added] [--pictures DIR] [--json OUT.json] [NAME ...]
 
 Per character (every one whose rig has shoulders, elbows, wrists, hips, knees, ankles, a neck and a head under
 either naming the data uses): the mesh from NAME.obj, the metarig turned to face the way the artist's rig does (its
 left arm on the rig's left), scaled to the mesh's height and stood on its floor at the middle of its bbox, as a
-user would set it up, then fitted by the add-on's pipeline with core.options.FitOptions (its defaults, changed by
---set: e.g. --set pose_weight=1 --set align=true) on the bones that become DEF- bones. J = mean distance of the 14
+user would set it up (--as-added: left at the origin at its own size, where Rigify adds it), then fitted by the
+add-on's pipeline with core.options.FitOptions (its defaults, changed by --set: e.g. --set pose_weight=1 --set
+align=ON), which on a metarig fit every bone but the heel pivots. J = mean distance of the 14
 joints (both sides' shoulder, elbow, wrist, hip, knee, ankle; the neck's base and the head's) to the artist's, in %
 of the mesh's bbox diagonal, before and after the fit."""
 import json
@@ -35,6 +36,8 @@ def parse_arguments():
     parser.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE",
                         help="a core.options.FitOptions field and its value (JSON, or a bare string)")
     parser.add_argument("--pictures", type=pathlib.Path, help="a folder for one picture per character (demo.py's)")
+    parser.add_argument("--as-added", action="store_true",
+                        help="leave the metarig where Rigify adds it (the origin, its own size), only turned")
     return parse_after_dashes(parser)
 
 
@@ -51,9 +54,9 @@ def option_values(settings, FitOptions):
     return values
 
 
-def scene(V, T, left_direction):
+def scene(V, T, left_direction, as_added=False):
     """The mesh and the metarig facing so that its left arm points along `left_direction` (x, y), scaled to the
-    mesh's height, on its floor at its bbox's middle; the bones that become DEF- bones selected."""
+    mesh's height, on its floor at its bbox's middle (as_added: at the origin at its own size, as Rigify adds it)."""
     bpy.ops.wm.read_homefile(use_empty=True)
     mesh = bpy.data.meshes.new("body")
     mesh.from_pydata(V.tolist(), [], T.tolist())
@@ -61,19 +64,17 @@ def scene(V, T, left_direction):
     bpy.context.scene.collection.objects.link(body)
     bpy.ops.object.armature_basic_human_metarig_add()
     metarig = bpy.context.active_object
-    rig_low, rig_high = bs.bbox(np.array([end for pair in bs.world_ends(metarig).values() for end in pair]))
-    low, high = bs.bbox(V)
-    scale = (high[2] - low[2]) / (rig_high[2] - rig_low[2])
-    metarig.scale = (scale,) * 3
     metarig.rotation_euler = (0, 0, math.atan2(left_direction[1], left_direction[0]))  # its left arm is along +x
-    bpy.context.view_layer.update()
-    rig_low, rig_high = bs.bbox(np.array([end for pair in bs.world_ends(metarig).values() for end in pair]))
-    metarig.location = ((low[0] + high[0] - rig_low[0] - rig_high[0]) / 2,
-                        (low[1] + high[1] - rig_low[1] - rig_high[1]) / 2, low[2] - rig_low[2])
+    if not as_added:
+        rig_low, rig_high = bs.bbox(np.array([end for pair in bs.world_ends(metarig).values() for end in pair]))
+        low, high = bs.bbox(V)
+        metarig.scale = ((high[2] - low[2]) / (rig_high[2] - rig_low[2]),) * 3
+        bpy.context.view_layer.update()
+        rig_low, rig_high = bs.bbox(np.array([end for pair in bs.world_ends(metarig).values() for end in pair]))
+        metarig.location = ((low[0] + high[0] - rig_low[0] - rig_high[0]) / 2,
+                            (low[1] + high[1] - rig_low[1] - rig_high[1]) / 2, low[2] - rig_low[2])
     bs.select([metarig], metarig)
     bpy.ops.object.transform_apply(location=True, rotation=True, scale=True)
-    for bone in metarig.data.bones:  # heel.02 marks the foot's pivot: Rigify makes no DEF- bone of it
-        bone.select = not bone.name.startswith("heel.02")
     return metarig, body
 
 
@@ -105,14 +106,14 @@ def main():
                            by_name[pairs[("upper_arm.R", "head")][0]]["head"])
         V, T = graphcvt.read_mesh(str(arguments.data / f"{name}.obj"))
         diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
-        metarig, body = scene(V, T, left[:2])
+        metarig, body = scene(V, T, left[:2], arguments.as_added)
         start = float(np.mean(list(joint_errors(metarig, pairs, artist, diagonal).values())))
         began = time.monotonic()
         try:
-            _, line = addon.blender.pipeline.fit(bpy.context, metarig, [body], options)
-            error = None
+            entry, line = addon.blender.pipeline.fit(bpy.context, metarig, [body], options)
+            fitted, error = set(entry["fitted_bones"]), None
         except addon.core.errors.FitError as failure:
-            line, error = str(failure), str(failure)
+            fitted, line, error = set(), str(failure), str(failure)
         seconds = time.monotonic() - began
         errors = joint_errors(metarig, pairs, artist, diagonal)
         end = float(np.mean(list(errors.values())))
@@ -121,7 +122,7 @@ def main():
         if arguments.pictures:
             arguments.pictures.mkdir(parents=True, exist_ok=True)
             demo.picture(arguments.pictures / f"{name}.png", body, metarig,
-                         {b.name for b in metarig.data.bones if b.select}, f"{name}: J {start:.2f}% -> {end:.2f}%",
+                         fitted, f"{name}: J {start:.2f}% -> {end:.2f}%",
                          {bone: (np.array(by_name[bone]["head"]), np.array(by_name[bone]["tail"]))
                           for bone, _ in pairs.values()})
         worst = ", ".join(f"{bone} {errors[bone]:.1f}" for bone in sorted(errors, key=errors.get)[-3:])

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import engine
+from ..core.auto_align import align_first
 from ..core.bones import ArmatureBones
 from ..core.errors import FitError
 from ..core.fit_job import FitJob
@@ -30,11 +31,12 @@ class PreparedFit:
     bones: ArmatureBones
     engine_bones: list
     soup: Soup
+    align: bool  # Align First, as chosen (core.auto_align)
     notes: list  # warnings about the options and the bones left out, before the engine's own
 
     def job(self):
         arguments = {"V": self.soup.V, "T": self.soup.T, "bones": self.engine_bones,
-                     **self.options.engine_arguments()}
+                     **self.options.engine_arguments(), "align": self.align}
         return FitJob(engine.fit_bones, arguments)
 
 
@@ -53,8 +55,14 @@ def prepare(context, armature, meshes, options):
         notes.append(f"{left_out}, weighted by less than one vertex's worth: {', '.join(bones.helpers())}")
     if options.bones == "DEFORM" and heel_pivots(bones):
         notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): {', '.join(heel_pivots(bones))}")
+    align, note = False, None
+    if options.move_bones:
+        fitted = [bone[end] for bone in engine_bones if bone["fit"] and bone["deform"] for end in ("head", "tail")]
+        align, note = align_first(options.align, fitted, soup.V)
+    if note is not None:
+        notes.append(note)
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
-                       engine_bones=engine_bones, soup=soup, notes=notes)
+                       engine_bones=engine_bones, soup=soup, align=align, notes=notes)
 
 
 def engine_result(job):

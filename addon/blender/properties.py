@@ -18,6 +18,12 @@ _BONE_CHOICES = (
     ("DEFORM", "Deform Bones", "Fit every deform bone but helpers: where the meshes are already weighted to the "
                                "armature, a bone whose group holds less than one vertex's worth follows its parent"),
     ("SELECTED", "Selected Bones", "Fit the selected deform bones; the others follow their nearest fitted parent"))
+_ALIGN_CHOICES = (
+    ("AUTO", "Auto", "Only where the armature stands clearly off the meshes: under 0.6 or over 1.6 times their "
+                     "size, or its middle a quarter of their size from theirs (an armature added at the origin at "
+                     "its own size); one placed on the character stays as it is"),
+    ("ON", "On", "Always"),
+    ("OFF", "Off", "Never: an armature more than a mesh size away, or over ten times the meshes' size, is refused"))
 _SEGMENTATIONS = (
     ("AUTOMATIC", "Automatic",
      "Bone Heat up to 150,000 vertices, Nearest Sample above (where bone heat's solver needs gigabytes)"),
@@ -38,7 +44,8 @@ _OPTIONS = {
         min=0.0, soft_max=10.0, step=10, precision=2,
         description="How firmly the armature keeps its pose as a whole: 0 lets its limbs turn to meet the mesh "
                     "(a template such as a metarig); 1 for a rig that already stands as the character does")),
-    "align": (BoolProperty, "Align First", dict(
+    "align": (EnumProperty, "Align First", dict(
+        items=_ALIGN_CHOICES,
         description="First move the armature as a whole (one scale and a translation, or axis scales for CVT "
                     "Energy) to fit the meshes: for an armature that starts far off or at the wrong size. One "
                     "whose left-right axis is the meshes' front-back axis is first turned a quarter about Z, "

@@ -14,7 +14,8 @@ class FitOptions:
     move_bones: bool = True        # fit the bones; off: keep them and only write the vertex groups (weights only)
     model: str = "CENTRING"        # CENTRING: centre the bones, keep the rig's shape; PAPER: the paper's energy
     pose_weight: float = 0.0       # CENTRING: how firmly the armature keeps its pose as a whole (0: limbs may turn)
-    align: bool = False            # first move the armature as a whole into the meshes (an armature placed far off)
+    align: str = "AUTO"            # first move the armature as a whole into the meshes: ON, OFF, or AUTO where it
+                                   # stands clearly off them (core.auto_align)
     mirror: bool = True            # make the fit symmetric where the meshes are their own mirror image
     cell_reach: float = 0.0        # CENTRING: cut each bone's cells to this far across it (fraction of the size)
     gamma: float = 0.02            # PAPER: regularisation weight (paper Eq. 6)
@@ -39,11 +40,10 @@ class FitOptions:
         return cls(**{name: getattr(owner, name) for name in cls.names()})
 
     def engine_arguments(self):
-        """Keyword arguments of graphcvt.fit_bones that these options set."""
-        return {"move_joints": bool(self.move_bones), "model": self.model.lower(), "segmentation": self.segmentation.lower(),
-                "pose_weight": float(self.pose_weight), "align": bool(self.align), "mirror": bool(self.mirror),
-                "cell_reach": float(self.cell_reach),
-                "gamma": float(self.gamma),
-                "keep_rest_shape": bool(self.keep_shape),
-                "h": None, "h_fraction": float(self.sampling),
+        """Keyword arguments of graphcvt.fit_bones that these options set (align is chosen with the scene:
+        core.auto_align)."""
+        return {"move_joints": bool(self.move_bones), "model": self.model.lower(),
+                "segmentation": self.segmentation.lower(), "pose_weight": float(self.pose_weight),
+                "mirror": bool(self.mirror), "cell_reach": float(self.cell_reach), "gamma": float(self.gamma),
+                "keep_rest_shape": bool(self.keep_shape), "h": None, "h_fraction": float(self.sampling),
                 "max_rounds": MAX_ROUNDS, "max_iterations": MAX_ITERATIONS}

@@ -11,14 +11,14 @@ summary = module("core.summary")
 
 
 def test_options_read_from_any_object_with_the_same_attribute_names():
-    chosen = dict(move_bones=False, model="PAPER", pose_weight=2.0, align=True, mirror=False, cell_reach=0.03, gamma=0.5, keep_shape=True, sampling=0.01,
+    chosen = dict(move_bones=False, model="PAPER", pose_weight=2.0, align="ON", mirror=False, cell_reach=0.03, gamma=0.5, keep_shape=True, sampling=0.01,
                   bones="SELECTED", write_groups=False, smooth_weights=False, segmentation="CELLS",
                   group_prefix="DEF-", bind=False, keep_other_groups=False)
     read = options.FitOptions.from_object(types.SimpleNamespace(**chosen, unrelated=1))
     assert read == options.FitOptions(**chosen)
     arguments = read.engine_arguments()
     assert arguments["model"] == "paper" and arguments["pose_weight"] == 2.0 and arguments["gamma"] == 0.5
-    assert arguments["keep_rest_shape"] is True and arguments["segmentation"] == "cells" and arguments["align"] is True
+    assert arguments["keep_rest_shape"] is True and arguments["segmentation"] == "cells" and "align" not in arguments
     assert arguments["mirror"] is False and arguments["cell_reach"] == 0.03 and arguments["move_joints"] is False
     assert arguments["h_fraction"] == 0.01 and arguments["h"] is None
 

@@ -68,14 +68,16 @@ def test_a_mesh_that_encloses_no_volume(chick):
 
 
 def test_an_armature_far_from_the_character(chick):
-    """With the mesh moved 20 of its sizes away, the armature is refused with the distance (the cells would not draw
-    it in); with Align First the same armature is placed on the mesh first and fitted."""
+    """With the mesh moved 20 of its sizes away and Align First off, the armature is refused with the distance (the
+    cells would not draw it in); with Align First on Auto (the default) the same armature is placed on the mesh
+    first and fitted."""
     armature, meshes = chick
     for mesh in meshes:  # the meshes, not the armature: they are its children
         mesh.matrix_world.translation.x += 20 * max(mesh.dimensions)
     bpy.context.view_layer.update()
-    fails_unchanged(armature, meshes, "cannot fit: the armature is .* mesh sizes from the mesh .*Align First")
-    assert bpy.ops.object.cvt_fit_armature(align=True, model='CENTRING') == {'FINISHED'}
+    fails_unchanged(armature, meshes, "cannot fit: the armature is .* mesh sizes from the mesh .*Align First",
+                    align='OFF')
+    assert bpy.ops.object.cvt_fit_armature(model='CENTRING') == {'FINISHED'}
     low, high = bs.bbox(bs.world_vertices(meshes)[0])
     for head, tail in bs.world_ends(armature).values():
         for end in (head, tail):

@@ -93,6 +93,7 @@ def test_batch_all_from_the_installed_addon(chick_file, tmp_path, addon):
     (["--armature", "Armature", "--gamma", "-1"], "--gamma must be >= 0"),
     (["--armature", "Armature", "--bogus"], "unrecognized arguments: --bogus"),
     (["--armature", "Armature", "--weights-only", "--no-groups"], "--weights-only writes vertex groups only"),
+    (["--armature", "Armature", "--align", "--no-align"], "argument --no-align: not allowed with argument --align"),
 ])
 def test_a_bad_argument_exits_non_zero_with_one_line(chick_file, tmp_path, arguments, message):
     blend, _ = chick_file

@@ -94,7 +94,7 @@ def test_align_first_brings_back_a_rig_placed_far_off(empty_scene):
         bone.select = bone.name in weighted
     before = bs.mean_joint_error(bs.world_ends(armature, weighted), reference)
     bs.select(meshes + [armature], armature)
-    assert bpy.ops.object.cvt_fit_armature(align=True, **REFIT) == {'FINISHED'}
+    assert bpy.ops.object.cvt_fit_armature(align='ON', **REFIT) == {'FINISHED'}
     after = bs.mean_joint_error(bs.world_ends(armature, weighted), reference)
     print(f"far-off rig: mean joint error {before:.4f} -> {after:.4f}")
     assert after < 0.1 * before

@@ -46,7 +46,7 @@ def test_operator_panel_and_menu_are_registered(addon):
     settings = bpy.context.scene.cvt_fit
     assert (settings.model, settings.pose_weight) == ('CENTRING', 0.0)
     assert (settings.gamma, settings.sampling) == (pytest.approx(0.02), pytest.approx(0.02))
-    assert settings.bones == 'DEFORM' and settings.move_bones
+    assert settings.bones == 'DEFORM' and settings.move_bones and settings.align == 'AUTO'
     assert not settings.keep_shape
     assert (settings.write_groups, settings.group_prefix, settings.bind, settings.keep_other_groups) == \
         (True, "", True, True)

@@ -101,6 +101,44 @@ def test_metarig_joints_come_to_the_artists(empty_scene):
     assert after < 0.6 * before and after < 0.025
 
 
+def test_a_metarig_added_where_rigify_puts_it_is_aligned_first_by_auto(empty_scene, addon):
+    """Rigify adds its metarig at the origin at its own size: in the bundled human, 0.34 of its size, its middle a
+    fifth of the human's size below the human's. Align First's default (Auto) moves it into the body as a whole first and says so; the fit then brings
+    the 14 joints it shares with the artist's rig to within 3% of the diagonal, where without Align First they stay
+    far off."""
+    armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
+    artist_ends = bs.world_ends(armature)
+    body = meshes[0]
+    body.modifiers.clear()
+    body.parent = None
+    bpy.data.objects.remove(armature)
+    bpy.ops.object.armature_basic_human_metarig_add()
+    metarig = bpy.context.active_object
+    pairs = bs.metarig_joint_map(set(artist_ends))
+    low, high = bs.bbox(bs.world_vertices([body])[0])
+    start = bs.world_ends(metarig)
+
+    def error():  # of the metarig there is now
+        ends = bs.world_ends(metarig)
+        index = {"head": 0, "tail": 1}
+        return np.mean([np.linalg.norm(ends[bone][index[end]] - artist_ends[theirs][index[their_end]])
+                        for (bone, end), (theirs, their_end) in pairs.items()]) / np.linalg.norm(high - low)
+
+    before = error()
+    options = addon.core.options.FitOptions
+    entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], options())
+    auto = error()
+    assert any(w.startswith("Align First (Auto): the armature was 0.34 of the meshes' size") for w in entry["warnings"])
+    bpy.data.objects.remove(metarig)
+    bpy.ops.object.armature_basic_human_metarig_add()  # the same metarig where Rigify puts it, again
+    metarig = bpy.context.active_object
+    assert all(np.allclose(start[name], ends) for name, ends in bs.world_ends(metarig).items())
+    addon.blender.pipeline.fit(bpy.context, metarig, [body], options(align="OFF"))
+    off = error()
+    print(f"metarig as added: {100 * before:.2f}% -> Auto {100 * auto:.2f}%, Off {100 * off:.2f}%")
+    assert auto < 0.03 and auto < 0.6 * off
+
+
 def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene):
     """The bundled human turned a quarter about Z faces +X, and the metarig still faces -Y, its left-right axis along
     the body's front-back one. Align First turns it a quarter (docs/math.md, "Facing"), the way its toes point where
@@ -114,7 +152,7 @@ def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene):
     bpy.context.view_layer.update()
     bs.select([body, metarig], metarig)
     fitted = [bone.name for bone in metarig.data.bones if bone.select]
-    assert bpy.ops.object.cvt_fit_armature(bones='SELECTED', group_prefix="DEF-", bind=False, align=True) == \
+    assert bpy.ops.object.cvt_fit_armature(bones='SELECTED', group_prefix="DEF-", bind=False, align='ON') == \
         {"FINISHED"}
     ends = bs.world_ends(metarig)
     for name in fitted:

@@ -13,7 +13,7 @@ from ..core.bones import ArmatureBones
 from ..core.errors import FitError
 from ..core.fit_job import FitJob
 from ..core.groups import group_members
-from ..core.metarig import heel_pivots, metarig_options
+from ..core.metarig import metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
 from ..core.summary import report_entry, summary_line
@@ -50,17 +50,10 @@ def prepare(context, armature, meshes, options):
     engine_bones = bones.engine_bones(options.bones)
     soup = build_soup(read_meshes(context, armature, meshes))
     engine.load()
-    if options.bones == "DEFORM" and bones.helpers():
-        left_out = "not fitted" + (" (they follow their parents)" if options.move_bones else ", given no group")
-        notes.append(f"{left_out}, weighted by less than one vertex's worth: {', '.join(bones.helpers())}")
-    if options.bones == "DEFORM" and heel_pivots(bones):
-        notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): {', '.join(heel_pivots(bones))}")
-    align, note = False, None
-    if options.move_bones:
-        fitted = [bone[end] for bone in engine_bones if bone["fit"] and bone["deform"] for end in ("head", "tail")]
-        align, note = align_first(options.align, fitted, soup.V)
-    if note is not None:
-        notes.append(note)
+    notes += bones.left_out_notes(options.bones, options.move_bones)
+    fitted = [bone[end] for bone in engine_bones if bone["fit"] and bone["deform"] for end in ("head", "tail")]
+    align, note = align_first(options.align if options.move_bones else "OFF", fitted, soup.V)
+    notes += [note] if note else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, align=align, notes=notes)
 

@@ -49,6 +49,18 @@ class ArmatureBones:
             return []
         return [name for name in deform if self.group_weights.get(name, HELPER_WEIGHT) < HELPER_WEIGHT]
 
+    def left_out_notes(self, which, moving):
+        """Report lines naming the deform bones that 'DEFORM' leaves out ('SELECTED' is the user's own choice)."""
+        if which != "DEFORM":
+            return []
+        notes = []
+        if self.helpers():
+            left_out = "not fitted (they follow their parents)" if moving else "given no group"
+            notes.append(f"{left_out}, weighted by less than one vertex's worth: {', '.join(self.helpers())}")
+        if heel_pivots(self):
+            notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): {', '.join(heel_pivots(self))}")
+        return notes
+
     def fit_flags(self, which):
         """Which bones the user asks to fit: every bone but the helpers ('DEFORM') or the selected ones
         ('SELECTED'). The engine fits a bone only if it is also a deform bone of non-zero length."""

@@ -79,3 +79,12 @@ def test_deform_leaves_out_a_helper_the_meshes_weight_by_a_trace():
     bones.group_weights = {}
     assert bones.helpers() == []
 
+
+
+def test_the_report_names_the_bones_deform_leaves_out():
+    bones = armature(deform=(True, True, True))
+    bones.group_weights = {"root": 0.48, "arm": 240.0}
+    assert bones.left_out_notes("DEFORM", True) == \
+        ["not fitted (they follow their parents), weighted by less than one vertex's worth: root"]
+    assert bones.left_out_notes("DEFORM", False) == ["given no group, weighted by less than one vertex's worth: root"]
+    assert bones.left_out_notes("SELECTED", True) == []

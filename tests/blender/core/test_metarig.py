@@ -48,3 +48,8 @@ def test_on_a_metarig_only_the_bones_are_written_unless_the_groups_are_named():
     assert metarig.metarig_options("rig", plain, defaults) == (defaults, [])
     with pytest.raises(errors.FitError, match="'metarig' is a Rigify metarig: generate its rig"):
         metarig.metarig_options("metarig", armature, options.FitOptions(move_bones=False))
+
+
+def test_the_report_names_the_heel_pivots_left_out():
+    assert leg({"thigh": "limbs.leg"}).left_out_notes("DEFORM", True) == \
+        ["not fitted, Rigify's heel pivots (they follow their feet): heel"]

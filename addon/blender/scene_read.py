@@ -78,7 +78,7 @@ def read_bones(armature, meshes=()):
         selected=[bone_selected(armature, bone) for bone in bones],
         matrix=np.array(armature.matrix_world, dtype=np.float64),
         group_weights=group_weights(meshes, {bone.name for bone in bones}),
-        rigify_types=rigify_types(armature))
+        rigify_types=rigify_types(armature), rigify_generated=armature.data.get("rig_id") is not None)
 
 
 def rigify_types(armature):

@@ -37,6 +37,7 @@ class ArmatureBones:
                                                        # meshes (bones without a group are absent)
     rigify_types: dict = field(default_factory=dict)  # bone name -> its Rigify rig type, for the bones that start
                                                       # a rig of a Rigify metarig (absent for other armatures)
+    rigify_generated: bool = False  # the rig Rigify generated from a metarig (its bones are driven by its controls)
 
     def is_metarig(self):
         return bool(self.rigify_types)

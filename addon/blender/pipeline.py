@@ -52,7 +52,8 @@ def prepare(context, armature, meshes, options):
     engine.load()
     notes += bones.left_out_notes(options.bones, options.move_bones)
     fitted = [bone[end] for bone in engine_bones if bone["fit"] and bone["deform"] for end in ("head", "tail")]
-    align, note = align_first(options.align if options.move_bones else "OFF", fitted, soup.V)
+    align, note = align_first(options.align if options.move_bones else "OFF", fitted, soup.V,
+                              lambda: engine.load().faces_across(soup.V, soup.T, engine_bones))
     notes += [note] if note else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, align=align, notes=notes)

@@ -21,7 +21,7 @@ _BONE_CHOICES = (
 _ALIGN_CHOICES = (
     ("AUTO", "Auto", "Only where the armature stands clearly off the meshes: under 0.6 or over 1.6 times their "
                      "size, or its middle a quarter of their size from theirs (an armature added at the origin at "
-                     "its own size); one placed on the character stays as it is"),
+                     "its own size), or facing across them; one placed on the character stays as it is"),
     ("ON", "On", "Always"),
     ("OFF", "Off", "Never: an armature more than a mesh size away, or over ten times the meshes' size, is refused"))
 _SEGMENTATIONS = (

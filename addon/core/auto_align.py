@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Align First's Auto choice: move the armature as a whole first only where it stands clearly off the meshes, as an
-armature added at the origin at its own size does, and leave one placed on the character as it is.
+armature added at the origin at its own size does, or faces across them; leave one placed on the character as it
+is.
 
 Measured with Rigify's metarig in the 33 humans of shared/data (docs/accuracy.md, "Metarig cases"): scaled to the
 mesh's height and stood on its floor, its joints' bbox diagonal is 0.66-0.91 of the mesh's and its middle on theirs;
@@ -14,9 +15,11 @@ MIDDLE_OFF = 0.25        # the distance between the two bboxes' middles, over th
 CHOICES = ("AUTO", "ON", "OFF")
 
 
-def align_first(choice, joints, vertices):
+def align_first(choice, joints, vertices, faces_across=lambda: False):
     """@param choice one of CHOICES
     @param joints (n, 3) ends of the bones to fit, vertices (m, 3), in one space
+    @param faces_across asked only where size and place say nothing: whether the armature's left-right axis is the
+           meshes' front-back one (graphcvt.faces_across), which Align First turns
     @return (whether to align, a note for the report or None)"""
     if choice not in CHOICES:
         raise ValueError(f"Align First must be one of {', '.join(CHOICES)}, not {choice!r}")
@@ -29,7 +32,10 @@ def align_first(choice, joints, vertices):
         return False, None  # the engine names what is wrong
     size = np.linalg.norm(joints.max(axis=0) - joints.min(axis=0)) / diagonal
     off = np.linalg.norm((joints.max(axis=0) + joints.min(axis=0)) / 2 - (high + low) / 2) / diagonal
-    if SIZE_RANGE[0] <= size <= SIZE_RANGE[1] and off <= MIDDLE_OFF:
-        return False, None
-    return True, (f"Align First (Auto): the armature was {size:.2g} of the meshes' size, its middle {off:.2g} of "
-                  f"their size from theirs; it was moved into them as a whole first")
+    if not (SIZE_RANGE[0] <= size <= SIZE_RANGE[1] and off <= MIDDLE_OFF):
+        return True, (f"Align First (Auto): the armature was {size:.2g} of the meshes' size, its middle {off:.2g} of "
+                      f"their size from theirs; it was moved into them as a whole first")
+    if faces_across():
+        return True, ("Align First (Auto): the armature faced across the meshes (its left-right axis along their "
+                      "front-back one); it was turned and moved into them as a whole first")
+    return False, None

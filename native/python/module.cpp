@@ -340,6 +340,19 @@ PYBIND11_MODULE(graphcvt, m) {
       "joints that stay put; progress(round, iteration, F) -> bool.");
 
   m.def(
+      "faces_across",
+      [](const DoubleArray& V, const IndexArray& T, const py::list& bone_list) {
+        const Points vertices = to_points(V, "V");
+        const Triangles triangles = to_indices<Triangles>(T, "T");
+        const std::vector<Bone> bones = to_bones(bone_list);
+        py::gil_scoped_release release;
+        return faces_across(vertices, triangles, bones);
+      },
+      py::arg("V"), py::arg("T"), py::arg("bones"),
+      "Whether fit_bones' Align First would turn the bones (fit_bones' list of dicts) a quarter about z to face the "
+      "mesh: their left-right axis, from their .L/.R mates, is the mesh's front-back axis.");
+
+  m.def(
       "fit_bones",
       [](const DoubleArray& V, const IndexArray& T, const py::list& bone_list, double gamma, bool keep_rest_shape,
          bool align, bool move_joints, std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,

@@ -37,7 +37,23 @@ MirrorPairs pairs_by_name(const std::vector<Bone>& bones, const SkeletonGraph& g
   return pairs;
 }
 
+// The graph's joints turned to face the mesh (faced_to_mesh), its fitted bones as the rows of joints.
+Facing graph_facing(const Points& V, const Triangles& T, const SkeletonGraph& graph, const MirrorPairs& pairs) {
+  Segments bone_joints(static_cast<Eigen::Index>(graph.fitted_bones.size()), 2);
+  for (std::size_t k = 0; k < graph.fitted_bones.size(); ++k)
+    bone_joints.row(k) << graph.bone_head_joint[graph.fitted_bones[k]], graph.bone_tail_joint[graph.fitted_bones[k]];
+  return faced_to_mesh(V, T, graph.joints, bone_joints, pairs);
+}
+
 }  // namespace
+
+bool faces_across(const Points& V, const Triangles& T, const std::vector<Bone>& bones,
+                  const SkeletonOptions& skeleton_options) {
+  validate_bones(bones);
+  validate_soup(V, T);
+  const SkeletonGraph graph = skeleton_to_graph(bones, skeleton_options);
+  return graph_facing(V, T, graph, pairs_by_name(bones, graph)).quarter_turns != 0;
+}
 
 BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones, const FitOptions& options,
                         const SkeletonOptions& skeleton_options) {
@@ -53,13 +69,7 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   if (fit_options.mirror && fit_options.mirror_pairs.empty()) fit_options.mirror_pairs = named_pairs;
   // Align First starts by turning the rig to face the mesh's way (facing.h); the rest of it is fit_graph's.
   Facing facing{result.graph.joints};
-  if (options.align && options.fixed_joints.empty()) {
-    Segments bone_joints(static_cast<Eigen::Index>(result.graph.fitted_bones.size()), 2);
-    for (std::size_t k = 0; k < result.graph.fitted_bones.size(); ++k)
-      bone_joints.row(k) << result.graph.bone_head_joint[result.graph.fitted_bones[k]],
-          result.graph.bone_tail_joint[result.graph.fitted_bones[k]];
-    facing = faced_to_mesh(V, T, result.graph.joints, bone_joints, named_pairs);
-  }
+  if (options.align && options.fixed_joints.empty()) facing = graph_facing(V, T, result.graph, named_pairs);
   result.fit = fit_graph(V, T, facing.joints, result.graph.segments, fit_options);
   if (facing.guessed && !result.fit.cancelled) {
     // Neither feet nor toes say which way: the other quarter turn is fitted too, and the lower energy wins.

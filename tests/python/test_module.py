@@ -255,6 +255,24 @@ def test_weights_only_says_when_most_bones_lie_outside_the_mesh(character):
            "theirs (is the armature placed on the character?)" in warnings(shift)
 
 
+def test_faces_across_tells_a_rig_turned_a_quarter_from_one_turned_a_half(character):
+    """The bundled human's rig faces as its mesh does; turned a quarter about z its left-right axis is the mesh's
+    front-back one (Align First would turn it back), turned a half it is along the mesh's own again."""
+    mesh, rig = character
+    V, T = graphcvt.read_mesh(str(mesh))
+    joints = json.loads(rig.read_text())["joints"]
+    middle = (V.min(0) + V.max(0)) / 2
+
+    def turned(degrees):
+        a = np.radians(degrees)
+        R = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+        return [dict(name=j["name"], parent=None if j["parent"] is None else joints[j["parent"]]["name"],
+                     head=list(middle + R @ (np.array(j["head"]) - middle)),
+                     tail=list(middle + R @ (np.array(j["tail"]) - middle))) for j in joints]
+
+    assert [graphcvt.faces_across(V, T, turned(d)) for d in (0, 90, -90, 180)] == [False, True, True, False]
+
+
 def test_align_first_survives_a_trial_step_that_collapses_a_segment(character):
     """The paper's Align First (axis scales exp(s) and a translation) from the bundled rig shifted 0.7 of the diagonal
     along x: an L-BFGS trial step shrinks a scale until two joints coincide. That step is refused and the best joints

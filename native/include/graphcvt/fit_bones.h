@@ -20,6 +20,12 @@ struct BoneFitResult {
   SkeletonGraph graph;
 };
 
+// Whether Align First would turn the bones a quarter about z to face the mesh: their left-right axis (their .L/.R
+// mates) is the mesh's front-back axis (facing.h). The add-on's Auto takes Align First then.
+// @throws std::invalid_argument for bad bones or mesh, or when no bone can be fitted
+bool faces_across(const Points& V, const Triangles& T, const std::vector<Bone>& bones,
+                  const SkeletonOptions& skeleton_options = {});
+
 // @throws std::invalid_argument for bad bones or mesh, or when no bone can be fitted
 BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones,
                         const FitOptions& options = {}, const SkeletonOptions& skeleton_options = {});

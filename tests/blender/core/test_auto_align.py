@@ -30,6 +30,19 @@ def test_auto_aligns_only_an_armature_clearly_off(joints, aligned):
         assert note.startswith("Align First (Auto): the armature was ")
 
 
+def test_auto_turns_an_armature_that_faces_across_and_asks_only_where_size_and_place_say_nothing():
+    asked = []
+
+    def across():
+        asked.append(True)
+        return True
+
+    align, note = auto_align.align_first("AUTO", placed(0.8), BOX, across)
+    assert align and note.startswith("Align First (Auto): the armature faced across the meshes")
+    assert auto_align.align_first("AUTO", placed(0.3), BOX, across)[0] and len(asked) == 1
+    assert auto_align.align_first("ON", placed(0.8), BOX, across) == (True, None) and len(asked) == 1
+
+
 def test_on_and_off_are_kept_and_anything_else_is_refused():
     assert auto_align.align_first("ON", placed(0.8), BOX) == (True, None)
     assert auto_align.align_first("OFF", placed(0.1), BOX) == (False, None)

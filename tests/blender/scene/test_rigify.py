@@ -139,10 +139,12 @@ def test_a_metarig_added_where_rigify_puts_it_is_aligned_first_by_auto(empty_sce
     assert auto < 0.03 and auto < 0.6 * off
 
 
-def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene):
+@pytest.mark.parametrize("align", ['ON', 'AUTO'])
+def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene, align):
     """The bundled human turned a quarter about Z faces +X, and the metarig still faces -Y, its left-right axis along
     the body's front-back one. Align First turns it a quarter (docs/math.md, "Facing"), the way its toes point where
-    the feet point: its left bones land on the body's left, now +Y, inside the body."""
+    the feet point: its left bones land on the body's left, now +Y, inside the body. On Auto too: its size and place
+    are the body's, but it faces across."""
     metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
     low, high = bs.bbox(bs.world_vertices([body])[0])
     centre = mathutils.Vector((low + high) / 2)
@@ -152,7 +154,7 @@ def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene):
     bpy.context.view_layer.update()
     bs.select([body, metarig], metarig)
     fitted = [bone.name for bone in metarig.data.bones if bone.select]
-    assert bpy.ops.object.cvt_fit_armature(bones='SELECTED', group_prefix="DEF-", bind=False, align='ON') == \
+    assert bpy.ops.object.cvt_fit_armature(bones='SELECTED', group_prefix="DEF-", bind=False, align=align) == \
         {"FINISHED"}
     ends = bs.world_ends(metarig)
     for name in fitted:

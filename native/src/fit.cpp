@@ -272,6 +272,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   sample_graph(units.revert(rest), E, h / units.scale);  // too many samples is refused here, in the caller's units
   Points joints = rest;
   Samples samples = sample_graph(joints, E, h);
+  const bool aligning = options.align && options.fixed_joints.empty();  // Align First (never with fixed joints)
   if (options.model == FitModel::centring) {
     const auto observe = [&](int round, int iteration, double value, double move) {
       ++result.iterations;
@@ -281,10 +282,9 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
         result.cancelled = true;
       return !result.cancelled;
     };
-    const bool aligning = options.align && options.fixed_joints.empty();
     if (!free_joints.empty() && (options.move_joints || aligning))
       joints = centring_fit(domain, rest, E, h, options, is_fixed, observe, samples, result);
-  } else if (options.align && options.fixed_joints.empty()) {
+  } else if (aligning) {
     joints = fit_in_rounds(domain, joints, rest, E, h, options, units, result, samples,
                            [&](const Points& start) { return std::make_unique<AxisScaleTranslation>(start, h); });
     rest = joints;  // the template's shape, in its new place and proportions
@@ -306,7 +306,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   Segments bones(static_cast<Eigen::Index>(labelling.size()), 2);
   for (std::size_t k = 0; k < labelling.size(); ++k) bones.row(k) = E.row(labelling[k]);
 
-  const bool joints_moved = options.move_joints || (options.align && options.fixed_joints.empty());
+  const bool joints_moved = options.move_joints || aligning;
   if (options.mirror && joints_moved) {
     // In units of the diagonal: the mesh matches its image to 0.5%; mates lie within 8% of each other's image.
     const auto near_surface = [&](const Vec3& p) { return domain.tree->near(domain.corners, p, 0.005); };

@@ -52,8 +52,14 @@ def prepare(context, armature, meshes, options):
     engine.load()
     notes += bones.left_out_notes(options.bones, options.move_bones)
     fitted = [bone[end] for bone in engine_bones if bone["fit"] and bone["deform"] for end in ("head", "tail")]
-    align, note = align_first(options.align if options.move_bones else "OFF", fitted, soup.V,
-                              lambda: engine.load().faces_across(soup.V, soup.T, engine_bones))
+
+    def faces_across():
+        try:
+            return engine.load().faces_across(soup.V, soup.T, engine_bones)
+        except ValueError:
+            return False  # the fit itself names what is wrong with these bones or meshes
+
+    align, note = align_first(options.align if options.move_bones else "OFF", fitted, soup.V, faces_across)
     notes += [note] if note else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, align=align, notes=notes)

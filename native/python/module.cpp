@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -31,6 +32,13 @@ namespace {
 
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+
+// A thread count as Python gives it: one beyond C++'s int (threads=2**40) asks for all there are, as any count over
+// the machine's does (thread_count.h), and is not a TypeError listing the signatures.
+int thread_request(std::int64_t threads) {
+  return static_cast<int>(
+      std::clamp<std::int64_t>(threads, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+}
 
 Points to_points(const DoubleArray& a, const char* name) {
   if (a.ndim() != 2 || a.shape(1) != 3)
@@ -209,7 +217,7 @@ PYBIND11_MODULE(graphcvt, m) {
   m.def(
       "segment_labels",
       [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E,
-         const std::string& segmentation, std::optional<double> h, double source_weight, int threads) {
+         const std::string& segmentation, std::optional<double> h, double source_weight, std::int64_t threads) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
@@ -219,7 +227,7 @@ PYBIND11_MODULE(graphcvt, m) {
         if (segmentation_from_name(segmentation) == Segmentation::heat) {
           HeatOptions options;
           options.source_weight = source_weight;
-          options.threads = threads;
+          options.threads = thread_request(threads);
           py::gil_scoped_release release;
           labels = heat_labels(vertices, triangles, joints, segments, options);
         } else {
@@ -239,7 +247,7 @@ PYBIND11_MODULE(graphcvt, m) {
   m.def(
       "energy",
       [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E, const IndexArray& edge,
-         const DoubleArray& lambda, double gamma, const std::string& method, int threads) {
+         const DoubleArray& lambda, double gamma, const std::string& method, std::int64_t threads) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
@@ -251,7 +259,7 @@ PYBIND11_MODULE(graphcvt, m) {
         {
           py::gil_scoped_release release;
           energy = evaluate_energy(prepare_domain(vertices, triangles, clip == ClipMethod::fast), joints, segments,
-                                   samples, gamma, clip, threads);
+                                   samples, gamma, clip, thread_request(threads));
         }
         return py::make_tuple(energy.value, energy.gradient);
       },
@@ -261,14 +269,16 @@ PYBIND11_MODULE(graphcvt, m) {
 
   m.def(
       "cells",
-      [](const DoubleArray& V, const IndexArray& T, const DoubleArray& P, const std::string& method, int threads) {
+      [](const DoubleArray& V, const IndexArray& T, const DoubleArray& P, const std::string& method,
+         std::int64_t threads) {
         const Points vertices = to_points(V, "V"), points = to_points(P, "P");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const ClipMethod clip = clip_method_from_name(method);
         std::vector<CellMoments> cells;
         {
           py::gil_scoped_release release;
-          cells = clipped_cells(prepare_domain(vertices, triangles, clip == ClipMethod::fast), points, clip, threads);
+          cells = clipped_cells(prepare_domain(vertices, triangles, clip == ClipMethod::fast), points, clip,
+                                thread_request(threads));
         }
         std::vector<double> mass, energy;
         Points centroid(cells.size(), 3);
@@ -315,14 +325,14 @@ PYBIND11_MODULE(graphcvt, m) {
       [](const DoubleArray& V, const IndexArray& T, const DoubleArray& X, const IndexArray& E, double gamma,
          bool keep_rest_shape, bool align, bool move_joints, std::optional<double> h, double h_fraction,
          std::optional<std::vector<int>> fixed, int max_iterations, int max_rounds, const std::string& method,
-         int threads, std::optional<py::function> progress, const std::string& model, double shape_weight,
+         std::int64_t threads, std::optional<py::function> progress, const std::string& model, double shape_weight,
          double axial_weight, double pose_weight, const std::string& segmentation, bool mirror, double cell_reach) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
-        FitOptions options =
-            fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
-                        method, threads, shape_weight, axial_weight, pose_weight, segmentation, mirror, cell_reach);
+        FitOptions options = fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction,
+                                         max_iterations, max_rounds, method, thread_request(threads), shape_weight,
+                                         axial_weight, pose_weight, segmentation, mirror, cell_reach);
         if (fixed) options.fixed_joints = *fixed;
         return run_released(progress, options,
                             [&] { return fit_graph(vertices, triangles, joints, segments, options); });
@@ -356,15 +366,15 @@ PYBIND11_MODULE(graphcvt, m) {
       "fit_bones",
       [](const DoubleArray& V, const IndexArray& T, const py::list& bone_list, double gamma, bool keep_rest_shape,
          bool align, bool move_joints, std::optional<double> h, double h_fraction, int max_iterations, int max_rounds,
-         const std::string& method, int threads, bool link_unconnected, std::optional<py::function> progress,
+         const std::string& method, std::int64_t threads, bool link_unconnected, std::optional<py::function> progress,
          const std::string& model, double shape_weight, double axial_weight, double pose_weight,
          const std::string& segmentation, bool mirror, double cell_reach) {
         const Points vertices = to_points(V, "V");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const std::vector<Bone> bones = to_bones(bone_list);
-        FitOptions options =
-            fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction, max_iterations, max_rounds,
-                        method, threads, shape_weight, axial_weight, pose_weight, segmentation, mirror, cell_reach);
+        FitOptions options = fit_options(model, gamma, keep_rest_shape, align, move_joints, h, h_fraction,
+                                         max_iterations, max_rounds, method, thread_request(threads), shape_weight,
+                                         axial_weight, pose_weight, segmentation, mirror, cell_reach);
         SkeletonOptions skeleton_options;
         skeleton_options.link_unconnected = link_unconnected;
         const BoneFitResult result = run_released(

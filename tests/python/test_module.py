@@ -287,3 +287,14 @@ def test_align_first_survives_a_trial_step_that_collapses_a_segment(character):
     heads = np.array([head for head, _ in r["bones"].values()])
     assert np.isfinite(heads).all() and (heads[:, 0] < V[:, 0].max()).all()  # drawn back into the mesh's x range
     assert abs(np.asarray(r["vertex_weights"]).sum(1) - 1).max() < 1e-9
+
+
+def test_a_thread_count_beyond_cs_int_asks_for_all_there_are(character):
+    """threads=2**40 (a Python int beyond C++'s int) gives the same fit as one thread; it was a TypeError."""
+    V, T = graphcvt.read_mesh(str(character[0]))
+    joints = json.loads(character[1].read_text())["joints"]
+    bones = [dict(name=j["name"], parent=None if j["parent"] is None else joints[j["parent"]]["name"],
+                  head=j["head"], tail=j["tail"]) for j in joints]
+    many, one = (graphcvt.fit_bones(V, T, bones, model="centring", threads=n) for n in (2**40, 1))
+    np.testing.assert_array_equal(many["joints"], one["joints"])
+    np.testing.assert_array_equal(many["vertex_labels"], one["vertex_labels"])

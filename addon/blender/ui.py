@@ -30,6 +30,8 @@ class VIEW3D_PT_cvt_fit(bpy.types.Panel):
                           f"mesh{'es' if len(meshes) != 1 else ''}", icon='ARMATURE_DATA')
         if armature is not None and rigify_types(armature):
             layout.label(text="Rigify metarig: its bones only; then weight the generated rig", icon='INFO')
+        elif armature is not None and armature.data.get("rig_id") is not None:
+            layout.label(text="Rigify's generated rig: weight it with Move Bones off", icon='INFO')
         operator = layout.operator(OBJECT_OT_cvt_fit_armature.bl_idname, icon='BONE_DATA')
         for name in FitOptions.names():
             setattr(operator, name, getattr(settings, name))

@@ -260,13 +260,18 @@ class _Layout:
         return types.SimpleNamespace()
 
 
-def test_the_panel_says_a_metarig_is_fitted_alone(empty_scene, addon):
+def test_the_panel_says_what_a_metarig_and_its_generated_rig_take(empty_scene, addon):
     metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
     bpy.ops.object.armature_add()
     plain = bpy.context.active_object
-    for armature, said in ((metarig, True), (plain, False)):
+    bs.select([metarig], metarig)
+    assert bpy.ops.pose.rigify_generate() == {'FINISHED'}
+    rig = metarig.data.rigify_target_rig
+    for armature, said in ((metarig, "Rigify metarig: its bones only"), (rig, "Rigify's generated rig: weight it"),
+                           (plain, None)):
         bs.select([body, armature], armature)
         labels = []
         addon.blender.ui.VIEW3D_PT_cvt_fit.draw(types.SimpleNamespace(layout=_Layout(labels)), bpy.context)
         assert labels[0] == f"{armature.name}, 1 mesh"
-        assert any(label.startswith("Rigify metarig: its bones only") for label in labels) == said
+        rigify_lines = [label for label in labels[1:] if label.startswith("Rigify")]
+        assert len(rigify_lines) == (said is not None) and all(line.startswith(said) for line in rigify_lines)

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import engine
-from ..core.auto_align import align_first
+from ..core.auto_align import first_placement
 from ..core.bones import ArmatureBones
 from ..core.errors import FitError
 from ..core.fit_job import FitJob
@@ -31,7 +31,7 @@ class PreparedFit:
     bones: ArmatureBones
     engine_bones: list
     soup: Soup
-    align: bool  # Align First, as chosen (core.auto_align)
+    align: bool  # Align First, as chosen (core.auto_align; engine_bones are already placed as it chose)
     notes: list  # warnings about the options and the bones left out, before the engine's own
 
     def job(self):
@@ -53,16 +53,21 @@ def prepare(context, armature, meshes, options):
     notes += bones.left_out_notes(options.bones, options.move_bones)
     fitted = [bone[end] for bone in engine_bones if bone["fit"] and bone["deform"] for end in ("head", "tail")]
 
-    def faces_across():
+    def placed_bones(placement):
+        return [dict(bone, head=placement.placed(bone["head"]), tail=placement.placed(bone["tail"]))
+                for bone in engine_bones]
+
+    def faces_across(placement):
         try:
-            return engine.load().faces_across(soup.V, soup.T, engine_bones)
+            return engine.load().faces_across(soup.V, soup.T, placed_bones(placement))
         except ValueError:
             return False  # the fit itself names what is wrong with these bones or meshes
 
-    align, note = align_first(options.align if options.move_bones else "OFF", fitted, soup.V, faces_across)
-    notes += [note] if note else []
+    placement = first_placement(options.align if options.move_bones else "OFF", fitted, soup.V, faces_across)
+    engine_bones = placed_bones(placement)
+    notes += [placement.note] if placement.note else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
-                       engine_bones=engine_bones, soup=soup, align=align, notes=notes)
+                       engine_bones=engine_bones, soup=soup, align=placement.align, notes=notes)
 
 
 def engine_result(job):

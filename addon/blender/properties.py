@@ -19,9 +19,10 @@ _BONE_CHOICES = (
                                "armature, a bone whose group holds less than one vertex's worth follows its parent"),
     ("SELECTED", "Selected Bones", "Fit the selected deform bones; the others follow their nearest fitted parent"))
 _ALIGN_CHOICES = (
-    ("AUTO", "Auto", "Only where the armature stands clearly off the meshes: under 0.6 or over 1.6 times their "
-                     "size, or its middle a quarter of their size from theirs (an armature added at the origin at "
-                     "its own size), or facing across them; one placed on the character stays as it is"),
+    ("AUTO", "Auto", "An armature clearly off the meshes (under 0.6 or over 1.6 times their size, or its middle a "
+                     "quarter of their size from theirs, as one added at the origin at its own size) is first "
+                     "placed on their bounding box; one that faces across them is aligned; one placed on the "
+                     "character stays as it is"),
     ("ON", "On", "Always"),
     ("OFF", "Off", "Never: an armature more than a mesh size away, or over ten times the meshes' size, is refused"))
 _SEGMENTATIONS = (

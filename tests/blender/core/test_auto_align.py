@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""core.auto_align: Align First's Auto moves an armature clearly off the meshes, and leaves one placed on them."""
+"""core.auto_align: Align First's Auto places an armature clearly off the meshes on their bounding box, turns one
+that faces across them, and leaves one placed on them."""
 
 import numpy as np
 import pytest
@@ -16,35 +17,41 @@ def placed(scale, shift=(0, 0, 0)):
     return MIDDLE + scale * (BOX - MIDDLE) + np.asarray(shift)
 
 
-@pytest.mark.parametrize("joints, aligned", [
+@pytest.mark.parametrize("joints, moved", [
     (placed(0.8), False),                                # on the character, a little smaller, as a rig is
     (placed(0.62), False), (placed(1.55), False),        # within the size range
     (placed(0.5), True), (placed(2.0), True),            # half or twice the size
     (placed(0.3, (-0.3, 0, -0.7)), True),                # as a metarig is added: at the origin, small
     (placed(0.8, (0, 0, 0.6)), True),                    # lifted by more than a quarter of the diagonal
 ])
-def test_auto_aligns_only_an_armature_clearly_off(joints, aligned):
-    align, note = auto_align.align_first("AUTO", joints, BOX)
-    assert align == aligned and (note is not None) == aligned
-    if aligned:
-        assert note.startswith("Align First (Auto): the armature was ")
+def test_auto_places_on_the_box_only_an_armature_clearly_off(joints, moved):
+    placement = auto_align.first_placement("AUTO", joints, BOX)
+    assert not placement.align and (placement.note is not None) == moved
+    ends = np.array([placement.placed(point) for point in joints])
+    if moved:
+        assert placement.note.startswith("Align First (Auto): the armature was ")
+        np.testing.assert_allclose(ends.min(axis=0), BOX.min(axis=0), atol=1e-12)  # the box exactly
+        np.testing.assert_allclose(ends.max(axis=0), BOX.max(axis=0), atol=1e-12)
+    else:
+        assert np.array_equal(ends, joints)  # bit for bit
 
 
-def test_auto_turns_an_armature_that_faces_across_and_asks_only_where_size_and_place_say_nothing():
+def test_auto_aligns_an_armature_that_faces_across_once_placed():
     asked = []
 
-    def across():
-        asked.append(True)
+    def across(placement):
+        asked.append(placement.scale)
         return True
 
-    align, note = auto_align.align_first("AUTO", placed(0.8), BOX, across)
-    assert align and note.startswith("Align First (Auto): the armature faced across the meshes")
-    assert auto_align.align_first("AUTO", placed(0.3), BOX, across)[0] and len(asked) == 1
-    assert auto_align.align_first("ON", placed(0.8), BOX, across) == (True, None) and len(asked) == 1
+    placement = auto_align.first_placement("AUTO", placed(0.8), BOX, across)
+    assert placement.align and placement.note.startswith("Align First (Auto): the armature faced across the meshes")
+    placement = auto_align.first_placement("AUTO", placed(0.25), BOX, across)
+    assert placement.align and asked == [1.0, pytest.approx(4.0)]  # asked of the placed armature
+    assert auto_align.first_placement("ON", placed(0.8), BOX, across).align and len(asked) == 2
 
 
 def test_on_and_off_are_kept_and_anything_else_is_refused():
-    assert auto_align.align_first("ON", placed(0.8), BOX) == (True, None)
-    assert auto_align.align_first("OFF", placed(0.1), BOX) == (False, None)
+    on, off = auto_align.first_placement("ON", placed(0.8), BOX), auto_align.first_placement("OFF", placed(0.1), BOX)
+    assert (on.align, on.scale, on.note) == (True, 1.0, None) and (off.align, off.scale, off.note) == (False, 1.0, None)
     with pytest.raises(ValueError, match="Align First must be one of AUTO, ON, OFF, not 'YES'"):
-        auto_align.align_first("YES", placed(1), BOX)
+        auto_align.first_placement("YES", placed(1), BOX)

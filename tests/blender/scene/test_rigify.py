@@ -101,11 +101,11 @@ def test_metarig_joints_come_to_the_artists(empty_scene):
     assert after < 0.6 * before and after < 0.025
 
 
-def test_a_metarig_added_where_rigify_puts_it_is_aligned_first_by_auto(empty_scene, addon):
+def test_a_metarig_added_where_rigify_puts_it_is_placed_first_by_auto(empty_scene, addon):
     """Rigify adds its metarig at the origin at its own size: in the bundled human, 0.34 of its size, its middle a
-    fifth of the human's size below the human's. Align First's default (Auto) moves it into the body as a whole first and says so; the fit then brings
-    the 14 joints it shares with the artist's rig to within 3% of the diagonal, where without Align First they stay
-    far off."""
+    fifth of the human's size below the human's. Align First's default (Auto) places it on the body's bounding box
+    first and says so; the fit then brings the 14 joints it shares with the artist's rig to within 3% of the
+    diagonal (2.25%), where without Align First they stay far off (5.77%)."""
     armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
     artist_ends = bs.world_ends(armature)
     body = meshes[0]
@@ -128,7 +128,8 @@ def test_a_metarig_added_where_rigify_puts_it_is_aligned_first_by_auto(empty_sce
     options = addon.core.options.FitOptions
     entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], options())
     auto = error()
-    assert any(w.startswith("Align First (Auto): the armature was 0.34 of the meshes' size") for w in entry["warnings"])
+    assert any(w.startswith("Align First (Auto): the armature was 0.34 of the meshes' size") and
+               w.endswith("it was placed on their bounding box first") for w in entry["warnings"])
     bpy.data.objects.remove(metarig)
     bpy.ops.object.armature_basic_human_metarig_add()  # the same metarig where Rigify puts it, again
     metarig = bpy.context.active_object

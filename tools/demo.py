@@ -95,7 +95,8 @@ def picture(path, body, armature, fitted_names, title, reference=None):
 
 
 def weights_picture(path, body, rig, title):
-    """The mesh's triangles coloured by the deform bone its first vertex weighs most, front and side at rest, and
+    """The mesh coloured by the deform bone each vertex weighs most (each triangle's corner quads), front and side at
+    rest, and
     front with the generated rig's FK arms lowered and its left forearm bent: the groups follow the parts, and the
     mesh follows the rig."""
     import matplotlib
@@ -108,7 +109,7 @@ def weights_picture(path, body, rig, title):
     heaviest = weights.argmax(axis=1)
     palette = plt.get_cmap("tab20")
     V, T = bs.world_vertices([body])
-    colours = palette(heaviest[T[:, 0]] % 20)
+    colours = palette(heaviest[T].reshape(-1) % 20)  # per corner: each vertex's own bone, not a triangle's
     pose = rig.pose.bones
     for side, turn in (("L", -40), ("R", 40)):  # about the FK controls' own X and Z, which lie oblique: down
         pose[f"upper_arm_parent.{side}"]["IK_FK"] = 1.0
@@ -125,10 +126,18 @@ def weights_picture(path, body, rig, title):
     figure, axes = plt.subplots(1, 3, figsize=(15, 6), gridspec_kw={"width_ratios": [2.2, 1, 2.2]})
     for axis, points, (i, j), view in zip(axes, (V, V, posed), ((0, 2), (1, 2), (0, 2)),
                                           ("front", "side", "posed: FK arms lowered, left forearm bent")):
+        corners = points[T][:, :, [i, j]]  # each triangle in three quads, one per corner: the corner, the middles of
+        middle = corners.mean(axis=1, keepdims=True)  # its two edges and the triangle's middle
+        edges = (corners + np.roll(corners, -1, axis=1)) / 2  # edge k from corner k to k + 1
+        quads = np.stack([corners, edges, np.repeat(middle, 3, axis=1), np.roll(edges, 1, axis=1)], axis=2)
         depth = points[T].mean(axis=1)[:, 0] if view == "side" else -points[T].mean(axis=1)[:, 1]
         order = np.argsort(depth)  # far triangles first (the views look along +y and -x)
-        axis.add_collection(PolyCollection(points[T[order]][:, :, [i, j]], facecolors=colours[order],
-                                           edgecolors="0.3", linewidths=0.1))
+        # Per triangle, far ones first: its three quads filled, then its outline, so that near faces hide far edges.
+        polygons = [polygon for t in order for polygon in (*quads[t], corners[t])]
+        clear, edge = (0, 0, 0, 0), (0.3, 0.3, 0.3, 1)
+        faces = [colour for t in order for colour in (*colours.reshape(-1, 3, 4)[t], clear)]
+        edges = [colour for _ in order for colour in (clear, clear, clear, edge)]
+        axis.add_collection(PolyCollection(polygons, facecolors=faces, edgecolors=edges, linewidths=0.15))
         framed(axis, view)
     saved(figure, path, title)
 

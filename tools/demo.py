@@ -96,9 +96,8 @@ def picture(path, body, armature, fitted_names, title, reference=None):
 
 def weights_picture(path, body, rig, title):
     """The mesh coloured by the deform bone each vertex weighs most (each triangle's corner quads), front and side at
-    rest, and
-    front with the generated rig's FK arms lowered and its left forearm bent: the groups follow the parts, and the
-    mesh follows the rig."""
+    rest, and front with the generated rig's FK arms lowered and its left forearm bent: the groups follow the parts,
+    and the mesh follows the rig."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

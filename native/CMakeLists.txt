@@ -1,5 +1,6 @@
 # The library: one idea per source file, see docs/architecture.md.
 add_library(graphcvt SHARED
+  src/position_ids.cpp
   src/hole_filling.cpp
   src/domain.cpp
   src/graph.cpp

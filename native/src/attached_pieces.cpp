@@ -1,13 +1,6 @@
 #include "graphcvt/attached_pieces.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/property_map.h>
-
 #include <algorithm>
-#include <boost/iterator/zip_iterator.hpp>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -15,18 +8,15 @@
 #include <string>
 
 #include "graphcvt/surface_heat.h"
+#include "indexed_point_tree.h"
 
 namespace graphcvt {
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using PointAndVertex = boost::tuple<Point, int>;
-using Traits = CGAL::Search_traits_adapter<PointAndVertex, CGAL::Nth_of_tuple_property_map<0, PointAndVertex>,
-                                           CGAL::Search_traits_3<Kernel>>;
-using NearestSearch = CGAL::Orthogonal_k_neighbor_search<Traits>;
-using Tree = NearestSearch::Tree;
+using indexed_points::NearestSearch;
+using indexed_points::Point;
+using indexed_points::Tree;
 
 constexpr int samples_per_piece = 64;
 
@@ -88,8 +78,7 @@ std::vector<int> attached_piece_labels(const Points& V, const Triangles& T, cons
     for (int i : p.vertices) points.emplace_back(V(i, 0), V(i, 1), V(i, 2)), host_vertices.push_back(i);
   }
   if (host_vertices.empty()) return result;
-  const Tree hosts(boost::make_zip_iterator(boost::make_tuple(points.begin(), host_vertices.begin())),
-                   boost::make_zip_iterator(boost::make_tuple(points.end(), host_vertices.end())));
+  const Tree hosts = indexed_points::tree_of(points, host_vertices);
 
   // Each other piece: attached when it lies nearer a host's surface than half its distance to the segments; then
   // the host label most of its sampled vertices are nearest to.

@@ -89,22 +89,6 @@ std::vector<CGAL::Triple<int, int, int>> loop_patch(const Points& V, const std::
 
 }  // namespace
 
-std::vector<int> position_ids(const Points& V) {
-  std::vector<int> order(V.rows());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return V(a, 0) < V(b, 0) ||
-           (V(a, 0) == V(b, 0) && (V(a, 1) < V(b, 1) || (V(a, 1) == V(b, 1) && V(a, 2) < V(b, 2))));
-  });
-  std::vector<int> id(V.rows());
-  int next = -1;
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    if (i == 0 || V.row(order[i]) != V.row(order[i - 1])) ++next;
-    id[order[i]] = next;
-  }
-  return id;
-}
-
 std::vector<std::pair<int, int>> unmatched_edges(const Points& V, const Triangles& T) {
   return unmatched_edges(position_ids(V), T);
 }

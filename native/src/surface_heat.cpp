@@ -15,6 +15,7 @@
 
 #include "graphcvt/domain.h"
 #include "graphcvt/graph.h"
+#include "graphcvt/position_ids.h"
 #include "thread_count.h"
 
 namespace graphcvt {
@@ -28,27 +29,21 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
 Kernel::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
 
-// The soup with vertices at the same position made one: weld[i] is vertex i's index among the distinct positions.
+// The soup with the vertices at one position (position_ids.h) made one: weld[i] is vertex i's position.
 struct WeldedSoup {
   std::vector<int> weld;
-  Points positions;
+  Points positions;     // each position's first vertex
   Triangles triangles;  // welded indices; triangles with a repeated corner dropped
 };
 
 WeldedSoup weld_positions(const Points& V, const Triangles& T) {
-  std::vector<int> order(V.rows());
-  std::iota(order.begin(), order.end(), 0);
-  const auto key = [&](int i) { return std::make_tuple(V(i, 0), V(i, 1), V(i, 2)); };
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
   WeldedSoup soup;
-  soup.weld.resize(V.rows());
-  std::vector<int> first;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    if (k == 0 || key(order[k]) != key(order[k - 1])) first.push_back(order[k]);
-    soup.weld[order[k]] = static_cast<int>(first.size()) - 1;
-  }
-  soup.positions.resize(static_cast<Eigen::Index>(first.size()), 3);
-  for (std::size_t k = 0; k < first.size(); ++k) soup.positions.row(k) = V.row(first[k]);
+  soup.weld = position_ids(V);
+  const int count = V.rows() > 0 ? *std::max_element(soup.weld.begin(), soup.weld.end()) + 1 : 0;
+  soup.positions.resize(count, 3);
+  std::vector<bool> placed(count, false);
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    if (!placed[soup.weld[i]]) soup.positions.row(soup.weld[i]) = V.row(i), placed[soup.weld[i]] = true;
   std::vector<Eigen::Index> kept;
   for (Eigen::Index t = 0; t < T.rows(); ++t) {
     const int a = soup.weld[T(t, 0)], b = soup.weld[T(t, 1)], c = soup.weld[T(t, 2)];

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "graphcvt/position_ids.h"
 #include "graphcvt/types.h"
 
 namespace graphcvt {
@@ -21,9 +22,6 @@ struct HoleFill {
   int holes = 0;        // loops closed
   int edges = 0;        // edges without a match
 };
-
-// One id per distinct vertex position: equal rows of V get the same id, numbered 0, 1, ... in lexicographic order.
-std::vector<int> position_ids(const Points& V);
 
 // The soup's directed edges (a, b) without a matching (b, a), as vertex indices, one per missing match; edges whose
 // ends share a position are ignored.

@@ -1,0 +1,90 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The fit works in world space. Object transforms that leave every vertex and bone where it is in the world (the
+data moved one way, the object the other) change neither the fitted bones nor the groups; a character mirrored by
+its objects' negative scale fits as its mirror image."""
+
+import bpy
+import numpy as np
+from mathutils import Matrix
+
+import blender_scene as bs
+from test_fit_characters import REFIT
+
+
+def fitted(addon, move_objects):
+    """World-space bone ends, each mesh's weights, the meshes' diagonal and the fit's warnings, the fit run (as the
+    operator runs it) after move_objects(armature, meshes)."""
+    armature, meshes, reference, weighted = bs.displaced_character(bs.character("Male_Casual"))
+    # The file's animation keys the armature's transform and pose, and would put them back at the next evaluation;
+    # and its pose moves the meshes by offsets in bone space, which a change of the armature's scale would rescale.
+    armature.animation_data_clear()
+    for bone in armature.pose.bones:
+        bone.matrix_basis = Matrix()
+    move_objects(armature, meshes)
+    bs.select(meshes + [armature], armature)
+    entry, _ = addon.blender.pipeline.fit(bpy.context, armature, meshes, addon.core.options.FitOptions(**REFIT))
+    ends = bs.world_ends(armature, weighted)
+    weights = [(bs.group_memberships(obj), [group.name for group in obj.vertex_groups]) for obj in meshes]
+    diagonal = np.linalg.norm(np.subtract(*bs.bbox(bs.world_vertices(meshes)[0])))
+    for obj in meshes + [armature]:
+        bpy.data.objects.remove(obj)
+    return ends, weights, diagonal, entry["warnings"]
+
+
+def keep_in_world(obj, change, world):
+    """Give obj the object transform world @ change with its data moved by change's inverse: every vertex (or bone)
+    stays where it was in the world (world: its matrix_world before its parent moved)."""
+    obj.data.transform(change.inverted())
+    obj.matrix_world = world @ change
+
+
+def as_it_is(armature, meshes):
+    pass
+
+
+def turned_and_scaled(armature, meshes):
+    worlds = [obj.matrix_world.copy() for obj in meshes]  # the meshes are the armature's children
+    keep_in_world(armature, Matrix.Translation((0.3, -0.2, 0.1)) @ Matrix.Rotation(-0.4, 4, 'X') @ Matrix.Scale(2.5, 4),
+                  armature.matrix_world.copy())
+    for obj, world in zip(meshes, worlds):
+        keep_in_world(obj, Matrix.Rotation(0.7, 4, 'Z') @ Matrix.Scale(1.5, 4), world)
+
+
+MIRROR = Matrix.Diagonal((-1.0, 1.0, 1.0, 1.0))
+
+
+def mirrored(armature, meshes):
+    """The armature's scale x negated (its child meshes follow): the world is the character's mirror image, and
+    each mesh's triangles, as Blender stores them, face inward there."""
+    armature.matrix_world = MIRROR @ armature.matrix_world
+
+
+def same_weights(weights, others, tolerance):
+    assert len(others) == len(weights)
+    for (matrix, groups), (other, other_groups) in zip(weights, others):
+        assert sorted(other_groups) == sorted(groups)
+        difference = np.abs(other[:, [other_groups.index(group) for group in groups]] - matrix)
+        assert difference.max() < tolerance, np.sort(difference.max(axis=1))[-5:]
+
+
+def test_object_transforms_that_keep_the_world_change_nothing(empty_scene, addon):
+    ends, weights, diagonal, _ = fitted(addon, as_it_is)
+    moved_ends, moved_weights, moved_diagonal, _ = fitted(addon, turned_and_scaled)
+    assert abs(moved_diagonal - diagonal) < 1e-6 * diagonal
+    assert max(np.abs(moved_ends[name][k] - ends[name][k]).max() for name in ends for k in (0, 1)) < 1e-5 * diagonal
+    # Weights are written to 1/1000. Vertices copied a rounding apart are one vertex whichever way the transform's
+    # rounding goes (position_ids.h): this character's right sole has eight such pairs, and before, the transform
+    # moved weights there by up to 0.11.
+    same_weights(weights, moved_weights, 2e-3)
+
+
+def test_a_mirrored_character_fits_as_its_mirror_image(empty_scene, addon):
+    ends, weights, diagonal, _ = fitted(addon, as_it_is)
+    mirrored_ends, mirrored_weights, _, warnings = fitted(addon, mirrored)
+    # Read as Blender stores them, the mirrored meshes would face inward: the fit turns their triangles first, so
+    # that the engine neither has to nor says so.
+    assert not any("inward" in warning for warning in warnings), warnings
+    flip = np.diag([-1.0, 1.0, 1.0])
+    error = max(np.abs(flip @ mirrored_ends[name][k] - ends[name][k]).max() for name in ends for k in (0, 1))
+    assert error < 1e-6 * diagonal, error / diagonal
+    same_weights(weights, mirrored_weights, 2e-3)

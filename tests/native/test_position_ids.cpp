@@ -1,0 +1,62 @@
+// Vertices a rounding apart are one position (position_ids.h): a soup whose copies of a vertex differ in the last
+// places is as closed, and weights as, the soup with exact copies; copies a modelling distance apart stay apart.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "graphcvt/domain.h"
+#include "graphcvt/position_ids.h"
+#include "graphcvt/surface_heat.h"
+#include "test_meshes.h"
+
+namespace graphcvt::testing {
+namespace {
+
+// Every corner of every triangle its own vertex, moved by a random offset of `offset` of the mesh's diagonal.
+Mesh loose_and_jittered(const Mesh& mesh, double offset, unsigned seed) {
+  Mesh loose = unshared(mesh);
+  const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (Eigen::Index i = 0; i < loose.V.rows(); ++i)
+    loose.V.row(i) += offset * diagonal / std::sqrt(3.0) * Vec3(uniform(random), uniform(random), uniform(random));
+  return loose;
+}
+
+TEST(position_ids, copies_a_rounding_apart_share_an_id_and_ids_follow_lexicographic_order) {
+  Points V(5, 3);
+  V << 1, 1, 1,        //
+      0, 0, 0,         //
+      1, 1, 1 + 1e-9,  // a rounding from the first
+      1, 1, 1,         // an exact copy of it
+      1, 1 + 1e-3, 1;  // a modelling distance away (diagonal 1.7)
+  const std::vector<int> id = position_ids(V);
+  EXPECT_EQ(id, (std::vector<int>{1, 0, 1, 1, 2}));
+}
+
+TEST(position_ids, a_chain_of_near_copies_is_one_position) {
+  Points V(4, 3);
+  V << 0, 0, 0, 10, 0, 0, 10 + 8e-6, 0, 0, 10 + 16e-6, 0, 0;  // diagonal 10: each 0.8e-6 of it from the next
+  const std::vector<int> id = position_ids(V);
+  EXPECT_EQ(id, (std::vector<int>{0, 1, 1, 1}));
+}
+
+TEST(position_ids, a_soup_a_rounding_apart_is_closed_and_weights_as_the_exact_one) {
+  const Mesh bar = tessellated_box(Vec3(0, 0, 0), Vec3(4, 1, 1), 7);
+  const Points X = (Points(3, 3) << 0.5, 0.5, 0.5, 2, 0.5, 0.5, 3.5, 0.5, 0.5).finished();
+  const Mesh exact = unshared(bar);
+  const Mesh rounded = loose_and_jittered(bar, 1e-9, 1);
+  EXPECT_TRUE(is_closed(exact.V, exact.T));
+  EXPECT_TRUE(is_closed(rounded.V, rounded.T));
+  const VertexWeights a = heat_weights(exact.V, exact.T, X, chain(3)),
+                      b = heat_weights(rounded.V, rounded.T, X, chain(3));
+  EXPECT_EQ(a.segment, b.segment);
+  EXPECT_LT((a.weight - b.weight).cwiseAbs().maxCoeff(), 1e-6);
+
+  // A thousandth of the diagonal apart, the copies are cracks: the soup is open, and its holes get closed.
+  const Mesh cracked = loose_and_jittered(bar, 1e-3, 1);
+  EXPECT_FALSE(is_closed(cracked.V, cracked.T));
+}
+
+}  // namespace
+}  // namespace graphcvt::testing

@@ -12,7 +12,7 @@ from ..core.auto_align import first_placement
 from ..core.bones import ArmatureBones
 from ..core.errors import FitError
 from ..core.fit_job import FitJob
-from ..core.groups import group_members
+from ..core.groups import check_shared_data, group_members
 from ..core.metarig import metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
@@ -108,6 +108,7 @@ def apply(context, prepared, result):
         soup = prepared.soup
         members = [group_members(part_bones, part_weights, result["bone_names"], options.group_prefix)
                    for part_bones, part_weights in zip(soup.labels_of(bones), soup.labels_of(weights))]
+        check_shared_data([obj.name for obj in prepared.meshes], [obj.data.name_full for obj in prepared.meshes], members)
     snapshot = Snapshot(prepared.armature, prepared.meshes)
     try:
         if options.move_bones:

@@ -31,3 +31,25 @@ def group_members(groups, weights, bone_names, prefix=""):
     bounds = np.searchsorted(bones[order], np.arange(len(bone_names) + 1))
     return [(name, rows[order[bounds[i]:bounds[i + 1]]], values[order[bounds[i]:bounds[i + 1]]])
             for i, name in enumerate(group_names(bone_names, prefix))]
+
+
+def same_members(a, b):
+    """Whether two objects' members (group_members) write the same weights, as written (to 1/1000)."""
+    def written(members):
+        return {name: dict(zip(indices.tolist(), np.round(weights, 3).tolist())) for name, indices, weights in members}
+    return written(a) == written(b)
+
+
+def check_shared_data(object_names, data_names, members):
+    """Objects that share one mesh share its vertex groups: each writes over the other's (linked duplicates, a left
+    and a right shoe from one mesh). Where their members differ, that would leave one of them on the other's bones.
+
+    @throws FitError naming the first two such objects, the mesh and what to do"""
+    first = {}
+    for name, data, obj_members in zip(object_names, data_names, members):
+        if data not in first:
+            first[data] = (name, obj_members)
+        elif not same_members(first[data][1], obj_members):
+            raise FitError(f"meshes '{first[data][0]}' and '{name}' share the mesh data '{data}', which holds one set "
+                           f"of vertex groups, but need different ones: make them single user first (Object > "
+                           f"Relations > Make Single User > Object & Data)")

@@ -36,3 +36,13 @@ def test_labels_outside_the_fitted_bones_are_refused():
         groups.group_members(np.array([-1, 0]), np.ones(2), ["a", "b"])
     with pytest.raises(errors.FitError, match="vertex 1 with bone 5"):
         groups.group_members(np.array([[0, -1], [1, 5]]), np.ones((2, 2)), ["a", "b"])
+
+
+def test_objects_sharing_a_mesh_are_refused_only_where_their_groups_differ():
+    left = groups.group_members(np.array([0, 0]), np.ones(2), ["foot.L", "foot.R"])
+    right = groups.group_members(np.array([1, 1]), np.ones(2), ["foot.L", "foot.R"])
+    nearly_left = groups.group_members(np.array([0, 0]), np.array([1.0, 1.0 - 1e-5]), ["foot.L", "foot.R"])
+    groups.check_shared_data(["eye.L", "eye.R"], ["eye", "eye"], [left, nearly_left])  # the same, as written
+    groups.check_shared_data(["shoe.L", "shoe.R"], ["shoe.L", "shoe.R"], [left, right])  # two meshes
+    with pytest.raises(errors.FitError, match="'shoe.L' and 'shoe.R' share the mesh data 'shoe'.*Make Single User"):
+        groups.check_shared_data(["body", "shoe.L", "shoe.R"], ["body", "shoe", "shoe"], [left, left, right])

@@ -18,7 +18,7 @@ from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
 from ..core.summary import report_entry, summary_line
 from .modes import ModeGuard
-from .scene_read import check_editable, read_bones, read_meshes
+from .scene_read import check_editable, other_armature_notes, read_bones, read_meshes
 from .scene_write import bind, write_rest_pose, write_vertex_groups
 from .snapshot import Snapshot
 
@@ -66,6 +66,7 @@ def prepare(context, armature, meshes, options):
     placement = first_placement(options.align if options.move_bones else "OFF", fitted, soup.V, faces_across)
     engine_bones = placed_bones(placement)
     notes += [placement.note] if placement.note else []
+    notes += other_armature_notes(armature, meshes) if options.bind else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, align=placement.align, notes=notes)
 

@@ -146,3 +146,17 @@ def read_mesh(depsgraph, obj):
 def read_meshes(context, armature, meshes):
     with rest_pose(context, armature) as depsgraph:
         return [read_mesh(depsgraph, obj) for obj in meshes]
+
+
+def other_armature_notes(armature, meshes):
+    """Warnings for meshes that an Armature modifier also binds to another armature (an earlier rig): bound to this
+    one as well, they follow both."""
+    notes = []
+    for obj in meshes:
+        others = sorted({m.object.name for m in obj.modifiers
+                         if m.type == 'ARMATURE' and m.object is not None and m.object != armature})
+        if others:
+            listed = ", ".join(f"'{name}'" for name in others)
+            notes.append(f"mesh '{obj.name}' keeps its Armature modifier for {listed}: it follows that armature too "
+                         f"(remove the modifier to leave it)")
+    return notes

@@ -159,3 +159,15 @@ def test_detached_face_pieces_go_wholly_to_the_artists_head(empty_scene):
         held = {groups[k] for i in members for k in np.nonzero(weights[i] > 0)[0]}
         assert held == {"Head"}, (len(members), held)
         assert np.allclose(weights[members].max(axis=1), 1, atol=1e-3)
+
+
+def test_a_mesh_bound_to_another_armature_keeps_it_and_the_report_says_so(empty_scene, addon):
+    """Rigging again with a new armature: the mesh's Armature modifier for its old rig stays (as Blender's Automatic
+    Weights leaves it), and the warning says that the mesh now follows both."""
+    old, meshes = bs.import_fbx(bs.character("Male_Casual"))
+    new = old.copy()
+    new.data = old.data.copy()
+    bpy.context.collection.objects.link(new)
+    entry, _ = addon.blender.pipeline.fit(bpy.context, new, meshes, addon.core.options.FitOptions(move_bones=False))
+    assert sorted(m.object.name for m in meshes[0].modifiers if m.type == 'ARMATURE') == sorted([old.name, new.name])
+    assert any(f"Armature modifier for '{old.name}'" in warning for warning in entry["warnings"]), entry["warnings"]

@@ -7,7 +7,6 @@ import bmesh
 import bpy
 import numpy as np
 from mathutils import Matrix
-from scipy.spatial import cKDTree
 
 import blender_scene as bs
 
@@ -51,8 +50,9 @@ def test_a_half_with_a_mirror_modifier_weights_as_the_whole_and_its_mirror_follo
     assert [m.type for m in half.modifiers] == ['MIRROR', 'ARMATURE']
     halves = weights_by_name(half)
     positions = np.array([tuple(half.matrix_world @ v.co) for v in half.data.vertices])
-    distance, nearest = cKDTree(whole_positions).query(positions)
-    assert distance.max() < 1e-6
+    distances = np.linalg.norm(positions[:, None, :] - whole_positions[None, :, :], axis=2)
+    nearest = distances.argmin(axis=1)
+    assert distances.min(axis=1).max() < 1e-6  # each vertex of the half is the body's vertex there
     for name, weights in halves.items():  # the half's vertices weighted as the whole body's are
         assert np.abs(weights - whole[name][nearest]).max() < 0.1, name
     off_the_middle = positions[:, 0] > 0.02 * np.linalg.norm(np.subtract(*bs.bbox(whole_positions)))

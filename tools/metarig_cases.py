@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Rigify's basic human metarig fitted into every human of shared/data with the add-on, scored against the
-artist's joints (docs/accuracy.md, "Metarig cases"): the add-on's main job, measured.
+artist's joints (docs/accuracy.md, "Metarig cases"): the add-on's main job, measured. With --quadruped, Rigify's
+basic quadruped metarig into the farm animals, scored on their legs' joints (blender_scene.quadruped_joint_map).
 
     blender --background --factory-startup --python tools/metarig_cases.py -- [--build-dir build] [--data DIR]
-            [--set OPTION=VALUE ...] [--as-added] [--pictures DIR] [--json OUT.json] [NAME ...]
+            [--quadruped] [--set OPTION=VALUE ...] [--as-added] [--pictures DIR] [--json OUT.json] [NAME ...]
 
 Per character (every one whose rig has shoulders, elbows, wrists, hips, knees, ankles, a neck and a head under
 either naming the data uses): the mesh from NAME.obj, the metarig turned to face the way the artist's rig does (its
@@ -38,6 +39,8 @@ def parse_arguments():
     parser.add_argument("--pictures", type=pathlib.Path, help="a folder for one picture per character (demo.py's)")
     parser.add_argument("--as-added", action="store_true",
                         help="leave the metarig where Rigify adds it (the origin, its own size), only turned")
+    parser.add_argument("--quadruped", action="store_true",
+                        help="Rigify's basic quadruped metarig into the farm animals, scored on their legs")
     return parse_after_dashes(parser)
 
 
@@ -54,17 +57,28 @@ def option_values(settings, FitOptions):
     return values
 
 
-def scene(V, T, left_direction, as_added=False):
-    """The mesh and the metarig facing so that its left arm points along `left_direction` (x, y), scaled to the
+# Per template: the operator that adds its metarig, and its joints against an artist's rig (None: not comparable).
+TEMPLATES = {"human": ("armature_basic_human_metarig_add", bs.metarig_joint_map),
+             "quadruped": ("armature_basic_quadruped_metarig_add", bs.quadruped_joint_map)}
+
+
+def left_direction(pairs, artist):
+    """The artist's rig's left: its first mapped .L joint (the shoulder, or the front leg's top) less its .R mate."""
+    bone, end = next(key for key in pairs if key[0].endswith(".L"))
+    return artist[pairs[(bone, end)]] - artist[pairs[(bone[:-2] + ".R", end)]]
+
+
+def scene(V, T, left_direction, as_added=False, template="human"):
+    """The mesh and the metarig facing so that its left side is along `left_direction` (x, y), scaled to the
     mesh's height, on its floor at its bbox's middle (as_added: at the origin at its own size, as Rigify adds it)."""
     bpy.ops.wm.read_homefile(use_empty=True)
     mesh = bpy.data.meshes.new("body")
     mesh.from_pydata(V.tolist(), [], T.tolist())
     body = bpy.data.objects.new("body", mesh)
     bpy.context.scene.collection.objects.link(body)
-    bpy.ops.object.armature_basic_human_metarig_add()
+    getattr(bpy.ops.object, TEMPLATES[template][0])()
     metarig = bpy.context.active_object
-    metarig.rotation_euler = (0, 0, math.atan2(left_direction[1], left_direction[0]))  # its left arm is along +x
+    metarig.rotation_euler = (0, 0, math.atan2(left_direction[1], left_direction[0]))  # its left is along +x
     if not as_added:
         rig_low, rig_high = bs.bbox(np.array([end for pair in bs.world_ends(metarig).values() for end in pair]))
         low, high = bs.bbox(V)
@@ -94,19 +108,18 @@ def main():
     options = FitOptions(**option_values(arguments.set, FitOptions))  # on a metarig: its bones only
     addon_utils.enable("rigify", default_set=True)
     names = arguments.names or sorted(p.stem for p in arguments.data.glob("*.obj"))
+    template = "quadruped" if arguments.quadruped else "human"
     rows = []
     for name in names:
         joints = json.loads((arguments.data / f"{name}.json").read_text())["joints"]
         by_name = {j["name"]: j for j in joints}
-        pairs = bs.metarig_joint_map(by_name)
+        pairs = TEMPLATES[template][1](by_name)
         if pairs is None:
             continue
         artist = {(bone, end): np.array(by_name[bone][end]) for bone, end in pairs.values()}
-        left = np.subtract(by_name[pairs[("upper_arm.L", "head")][0]]["head"],
-                           by_name[pairs[("upper_arm.R", "head")][0]]["head"])
         V, T = graphcvt.read_mesh(str(arguments.data / f"{name}.obj"))
         diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
-        metarig, body = scene(V, T, left[:2], arguments.as_added)
+        metarig, body = scene(V, T, left_direction(pairs, artist)[:2], arguments.as_added, template)
         start = float(np.mean(list(joint_errors(metarig, pairs, artist, diagonal).values())))
         began = time.monotonic()
         try:
@@ -130,7 +143,7 @@ def main():
     J = [r["J"] for r in rows]
     print(f"options: {json.dumps({k: v for k, v in vars(options).items()})}")
     within = np.mean([d < 5 for r in rows for d in r["joints"].values()])
-    print(f"{len(rows)} humans: mean J {np.mean([r['start_J'] for r in rows]):.2f}% -> {np.mean(J):.2f}%, median "
+    print(f"{len(rows)} {'humans' if template == 'human' else 'quadrupeds'}: mean J {np.mean([r['start_J'] for r in rows]):.2f}% -> {np.mean(J):.2f}%, median "
           f"{np.median(J):.2f}%, J5 {100 * within:.1f}%, closer than the start {sum(r['J'] < r['start_J'] for r in rows)}, failures "
           f"{sum(r['error'] is not None for r in rows)}, seconds {sum(r['seconds'] for r in rows):.1f}")
     if arguments.json:

@@ -13,6 +13,13 @@ from .errors import FitError
 # the back of the foot on the floor, not a bone that deforms. Fitted, it would be centred in the heel.
 RIGIFY_LEG = "limbs.leg"
 
+# Rigify's quadruped limbs. A quadruped metarig (Rigify's basic quadruped, horse, wolf, cat) stands in a dog's
+# proportions, not the animal's: Align First finds its scale in the meshes, and where Auto left it as placed (or only
+# placed it on their box), the fit could not stretch its legs or turn its spine. Measured in the eight farm animals of
+# shared/data (docs/accuracy.md, "Metarig cases"): the leg joints 21.8% of the diagonal from the artists' (19.5% from
+# where Rigify adds it), with Align First 12.5% (12.0%).
+RIGIFY_PAWS = ("limbs.front_paw", "limbs.rear_paw", "limbs.paw")
+
 
 def metarig_options(name, bones, options):
     """@param bones core.bones.ArmatureBones of the armature named `name`
@@ -34,6 +41,10 @@ def metarig_options(name, bones, options):
     if options.bind:
         notes.append("Rigify metarig: the meshes were not bound to it (bind the rig it generates)")
         options = replace(options, bind=False)
+    if options.align == "AUTO" and any(kind in RIGIFY_PAWS for kind in bones.rigify_types.values()):
+        notes.append("Align First (Auto): a quadruped metarig (Rigify's paws) is moved into the meshes as a whole "
+                     "first, to find its scale in them")
+        options = replace(options, align="ON")
     return options, notes
 
 

@@ -62,3 +62,16 @@ def test_the_rig_rigify_generated_is_weighted_but_never_moved():
         metarig.metarig_options("rig", rig, options.FitOptions())
     weights_only = options.FitOptions(move_bones=False)
     assert metarig.metarig_options("rig", rig, weights_only) == (weights_only, [])
+
+
+def test_auto_aligns_a_quadruped_metarig_first_and_leaves_other_choices_alone():
+    """A metarig with Rigify's paws stands in a dog's proportions: Auto takes Align First for it (docs/accuracy.md,
+    "Metarig cases": the legs' joints 15.3% -> 9.6% of the diagonal); On and Off stay as chosen, and a biped's
+    Auto is left to core.auto_align."""
+    quadruped, biped = leg({"thigh": "limbs.rear_paw"}), leg({"thigh": "limbs.leg"})
+    used, notes = metarig.metarig_options("metarig", quadruped, options.FitOptions())
+    assert used.align == "ON" and any("quadruped metarig" in note for note in notes)
+    for choice in ("ON", "OFF"):
+        assert metarig.metarig_options("metarig", quadruped, options.FitOptions(align=choice))[0].align == choice
+    used, notes = metarig.metarig_options("metarig", biped, options.FitOptions())
+    assert used.align == "AUTO" and not any("quadruped" in note for note in notes)

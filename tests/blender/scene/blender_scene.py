@@ -167,6 +167,19 @@ def metarig_joint_map(names):
     return pairs
 
 
+def quadruped_joint_map(names):
+    """Rigify's basic quadruped metarig's leg joints against the farm animals' rig of shared/data (FrontUpLeg.L,
+    FrontLowLeg.L, BackUpLeg.L ...: two bones a leg, the second down to the hoof): {(metarig bone, 'head'): (rig bone,
+    'head'|'tail')} for each leg's top, its knee (the metarig's elbow and knee) and the hoof (the metarig's toe
+    joint, on the floor); None when the rig whose bone names are `names` lacks one of them."""
+    legs = {"front_thigh": ("FrontUpLeg", "head"), "front_shin": ("FrontLowLeg", "head"),
+            "front_toe": ("FrontLowLeg", "tail"), "thigh": ("BackUpLeg", "head"), "shin": ("BackLowLeg", "head"),
+            "toe": ("BackLowLeg", "tail")}
+    pairs = {(f"{bone}.{side}", "head"): (f"{artist}.{side}", end)
+             for bone, (artist, end) in legs.items() for side in "LR"}
+    return pairs if all(artist in names for artist, _ in pairs.values()) else None
+
+
 def winding_numbers(points, V, T):
     """Generalised winding number of a closed triangle soup at each point (1 inside, 0 outside)."""
     a = V[T[:, 0]][None] - points[:, None]

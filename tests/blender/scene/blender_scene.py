@@ -119,9 +119,10 @@ def displaced_character(path):
     return armature, meshes, reference, weighted
 
 
-def human_with_metarig(path):
-    """A human's mesh alone (its own rig deleted) and Rigify's basic human metarig (Rigify enabled) scaled to its
-    height, standing where it stands, transforms applied, the bones that become DEF- bones selected.
+def human_with_metarig(path, add_metarig="armature_basic_human_metarig_add"):
+    """A human's mesh alone (its own rig deleted) and Rigify's basic human metarig (Rigify enabled; or the one
+    add_metarig, an operator of bpy.ops.object, adds) scaled to its height, standing where it stands, transforms
+    applied, the bones that become DEF- bones selected.
     @return (metarig, body)"""
     armature, meshes = import_fbx(path)
     body = meshes[0]
@@ -130,7 +131,7 @@ def human_with_metarig(path):
     bpy.data.objects.remove(armature)
     bpy.context.view_layer.update()
     low, high = bbox(world_vertices([body])[0])
-    bpy.ops.object.armature_basic_human_metarig_add()
+    getattr(bpy.ops.object, add_metarig)()
     metarig = bpy.context.active_object
     rig_low, rig_high = bbox(np.array([end for pair in world_ends(metarig).values() for end in pair]))
     scale = (high[2] - low[2]) / (rig_high[2] - rig_low[2])

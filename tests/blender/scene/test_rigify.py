@@ -276,3 +276,33 @@ def test_the_panel_says_what_a_metarig_and_its_generated_rig_take(empty_scene, a
         assert labels[0] == f"{armature.name}, 1 mesh"
         rigify_lines = [label for label in labels[1:] if label.startswith("Rigify")]
         assert len(rigify_lines) == (said is not None) and all(line.startswith(said) for line in rigify_lines)
+
+
+def test_a_quadruped_metarig_is_aligned_first_and_its_legs_come_to_the_artists(empty_scene, addon):
+    """Rigify's basic quadruped metarig stood in the Horse: the tops and knees of its legs (bs.quadruped_joint_map)
+    start 15.4% of the diagonal from the artist's, a dog's legs being short; Auto takes Align First for it
+    (core.metarig), and they end at 12.0% (10.6% without Align First from here, where the metarig's origin stands on
+    the mesh's middle; from its joints' middle, as tools/metarig_cases.py stands it, 17.2% against 11.1%:
+    docs/accuracy.md, "Rigify's basic quadruped metarig")."""
+    armature, meshes = bs.import_fbx(bs.character("Horse"))
+    artist_ends = bs.world_ends(armature)
+    for obj in [armature, *meshes]:
+        bpy.data.objects.remove(obj)
+    pairs = bs.quadruped_joint_map(set(artist_ends))
+    assert pairs is not None
+    # The hooves are the artist's leg bones' tails, which an FBX does not hold (the importer makes them up)
+    pairs = {ours: theirs for ours, theirs in pairs.items() if theirs[1] == "head"}
+    metarig, body = bs.human_with_metarig(bs.character("Horse"), add_metarig="armature_basic_quadruped_metarig_add")
+    diagonal = np.linalg.norm(np.subtract(*bs.bbox(bs.world_vertices([body])[0])))
+
+    def error():
+        ends = bs.world_ends(metarig)
+        return np.mean([np.linalg.norm(ends[bone][0] - artist_ends[theirs][0])
+                        for (bone, _), (theirs, _) in pairs.items()]) / diagonal
+
+    before = error()
+    entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], addon.core.options.FitOptions())
+    after = error()
+    print(f"quadruped metarig legs: {100 * before:.2f}% -> {100 * after:.2f}% of the diagonal")
+    assert any("quadruped metarig" in warning for warning in entry["warnings"]), entry["warnings"]
+    assert after < 0.85 * before

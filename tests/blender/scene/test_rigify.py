@@ -282,7 +282,7 @@ def test_a_quadruped_metarig_is_aligned_first_and_its_legs_come_to_the_artists(e
     """Rigify's basic quadruped metarig stood in the Horse: the tops and knees of its legs (bs.quadruped_joint_map)
     start 15.4% of the diagonal from the artist's, a dog's legs being short; Auto takes Align First for it
     (core.metarig), and they end at 12.0% (10.6% without Align First from here, where the metarig's origin stands on
-    the mesh's middle; from its joints' middle, as tools/metarig_cases.py stands it, 17.2% against 11.1%:
+    the mesh's middle; from its joints' middle, as tools/metarig_cases.py stands it, 17.9% against 12.2%:
     docs/accuracy.md, "Rigify's basic quadruped metarig")."""
     armature, meshes = bs.import_fbx(bs.character("Horse"))
     artist_ends = bs.world_ends(armature)

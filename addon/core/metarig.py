@@ -15,9 +15,9 @@ RIGIFY_LEG = "limbs.leg"
 
 # Rigify's quadruped limbs. A quadruped metarig (Rigify's basic quadruped, horse, wolf, cat) stands in a dog's
 # proportions, not the animal's: Align First finds its scale in the meshes, and where Auto left it as placed (or only
-# placed it on their box), the fit could not stretch its legs or turn its spine. Measured in the eight farm animals of
-# shared/data (docs/accuracy.md, "Metarig cases"): the leg joints 21.8% of the diagonal from the artists' (19.5% from
-# where Rigify adds it), with Align First 12.5% (12.0%).
+# placed it on their box), the fit could not stretch its legs or turn its spine. Measured in the 16 four-legged rigs
+# of shared/data (docs/accuracy.md, "Rigify's basic quadruped metarig"): the legs' joints 15.3% of the diagonal from
+# the artists' (14.9% from where Rigify adds it), with Align First 9.6% (9.9%).
 RIGIFY_PAWS = ("limbs.front_paw", "limbs.rear_paw", "limbs.paw")
 
 

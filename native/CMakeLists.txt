@@ -28,6 +28,7 @@ add_library(graphcvt SHARED
   src/surface_heat.cpp
   src/joint_caps.cpp
   src/attached_pieces.cpp
+  src/mirrored_weights.cpp
   src/skeleton.cpp
   src/fit_bones.cpp
   src/mesh_io.cpp

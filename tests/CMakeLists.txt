@@ -10,6 +10,7 @@ add_executable(graphcvt_tests
   native/test_local_clip.cpp
   native/test_hole_filling.cpp
   native/test_position_ids.cpp
+  native/test_mirrored_weights.cpp
   native/test_gradient.cpp
   native/test_fit.cpp
   native/test_centring_fit.cpp

@@ -8,6 +8,7 @@
 #include "graphcvt/facing.h"
 #include "graphcvt/joint_caps.h"
 #include "graphcvt/mirror_symmetry.h"
+#include "graphcvt/mirrored_weights.h"
 
 namespace graphcvt {
 
@@ -157,6 +158,15 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   const std::vector<int> attached = attached_piece_labels(V, T, joints, labelling, result.vertex_labels);
   for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i)
     if (attached[i] >= 0 && cap_owner[i] < 0) give_wholly(i, attached[i]);
+
+  // Where Mirror made the bones symmetric, the weights are made so too (mirrored_weights.h).
+  if (const int axis = result.fit.mirror_axis; axis >= 0) {
+    const MirrorPlane plane{axis, 0.5 * (V.col(axis).minCoeff() + V.col(axis).maxCoeff())};
+    std::vector<std::pair<Vec3, Vec3>> group_bones(result.group_names.size());
+    for (int b : result.graph.fitted_bones) group_bones[group_of_bone[b]] = result.head_tail[b];
+    if (mirror_weights(V, plane, result.group_names, group_bones, by_group))
+      for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i) result.vertex_labels[i] = by_group.segment(i, 0);
+  }
   return result;
 }
 

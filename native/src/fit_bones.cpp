@@ -1,6 +1,7 @@
 #include "graphcvt/fit_bones.h"
 
 #include <algorithm>
+#include <optional>
 #include <unordered_map>
 
 #include "graphcvt/attached_pieces.h"
@@ -91,7 +92,8 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
                           "armature's toes point)"
                         : ""));
   const Points& joints = result.fit.cancelled ? result.graph.joints : result.fit.joints;
-  if (options.move_joints || (options.align && options.fixed_joints.empty())) {
+  const bool joints_moved = options.move_joints || (options.align && options.fixed_joints.empty());
+  if (joints_moved) {
     result.head_tail = graph_to_bones(bones, result.graph, joints);
   } else {  // a segmentation alone: every bone as it came, not its end merged into a joint with a neighbour's
     for (const Bone& bone : bones) result.head_tail.emplace_back(bone.head, bone.tail);
@@ -159,12 +161,22 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i)
     if (attached[i] >= 0 && cap_owner[i] < 0) give_wholly(i, attached[i]);
 
-  // Where Mirror made the bones symmetric, the weights are made so too (mirrored_weights.h).
+  // Where the bones are symmetric, the weights are made so too (mirrored_weights.h). Where Mirror made the fit so,
+  // its bones are symmetric to within 2% of the diagonal (a group tied at one elbow, in its mean). Bones kept where
+  // they are are taken as symmetric only to within 0.1%, as a rig built so is (X-Axis Mirror, Rigify's): the artists'
+  // rigs of shared/data are 1-2% off, and their weights follow that (S with them 91.97% -> 91.38% at 2%).
+  std::optional<MirrorPlane> plane;
+  double bone_tolerance = 0.02;
   if (const int axis = result.fit.mirror_axis; axis >= 0) {
-    const MirrorPlane plane{axis, 0.5 * (V.col(axis).minCoeff() + V.col(axis).maxCoeff())};
+    plane = MirrorPlane{axis, 0.5 * (V.col(axis).minCoeff() + V.col(axis).maxCoeff())};
+  } else if (options.mirror && !joints_moved) {
+    plane = mirror_plane(V, T, 0.005 * (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm());
+    bone_tolerance = 0.001;
+  }
+  if (plane) {
     std::vector<std::pair<Vec3, Vec3>> group_bones(result.group_names.size());
     for (int b : result.graph.fitted_bones) group_bones[group_of_bone[b]] = result.head_tail[b];
-    if (mirror_weights(V, plane, result.group_names, group_bones, by_group))
+    if (mirror_weights(V, *plane, result.group_names, group_bones, bone_tolerance, by_group))
       for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i) result.vertex_labels[i] = by_group.segment(i, 0);
   }
   return result;

@@ -16,13 +16,15 @@
 namespace graphcvt {
 
 // Each vertex of V whose mirror image across `plane` is a vertex (within 1e-5 of V's diagonal) gets the mean of its
-// weights and its image's, each of the image's groups taken to its mate. In a rig that names its sides the mate is
-// the group of the flipped name (mirror_symmetry.h: Arm.L, Arm.R), a name without a side its own mate; otherwise the
-// group whose bone (head, tail in `group_bones`) lies nearest the mirror image of its own, within 2% of the diagonal,
-// each the other's. The mean keeps the four largest, drops those under 0.025 of their sum and sums to 1, as the
-// heat's weights do. A vertex without an image keeps its weights.
-// @return false, with `weights` unchanged, where a group that some vertex uses has no mate
+// weights and its image's, each of the image's groups taken to its mate: the group of the flipped name
+// (mirror_symmetry.h: Arm.L, Arm.R), or for a name without a side the group whose bone (head, tail in `group_bones`)
+// lies nearest the mirror image of its own, within `bone_tolerance` of the diagonal, each the other's. The mean
+// keeps the four largest, drops those under 0.025 of their sum and sums to 1, as the heat's weights do. A vertex
+// without an image keeps its weights.
+// @return false, with `weights` unchanged, where a group that some vertex uses has no mate, or one whose bone lies
+//         more than `bone_tolerance` of the diagonal from the mirror image of its own (the bones are not symmetric)
 bool mirror_weights(const Points& V, const MirrorPlane& plane, const std::vector<std::string>& group_names,
-                    const std::vector<std::pair<Vec3, Vec3>>& group_bones, VertexWeights& weights);
+                    const std::vector<std::pair<Vec3, Vec3>>& group_bones, double bone_tolerance,
+                    VertexWeights& weights);
 
 }  // namespace graphcvt

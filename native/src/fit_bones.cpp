@@ -163,22 +163,35 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
 
   // Where the bones are symmetric, the weights are made so too (mirrored_weights.h). Where Mirror made the fit so,
   // its bones are symmetric to within 2% of the diagonal (a group tied at one elbow, in its mean). Bones kept where
-  // they are are taken as symmetric only to within 0.1%, as a rig built so is (X-Axis Mirror, Rigify's): the artists'
-  // rigs of shared/data are 1-2% off, and their weights follow that (S with them 91.97% -> 91.38% at 2%).
+  // they are are taken as symmetric only to within 0.1%, as a rig built so is (X-Axis Mirror, Rigify's), and only
+  // across a plane that is the mesh's too (as Mirror finds it: 90% of the vertices within 0.5% of the diagonal of
+  // their image), looked for only then: the artists' rigs of shared/data are 1-2% off, and their weights follow that
+  // (S with them 91.97% -> 91.38% at 2%).
+  std::vector<std::pair<Vec3, Vec3>> group_bones(result.group_names.size());
+  for (int b : result.graph.fitted_bones) group_bones[group_of_bone[b]] = result.head_tail[b];
+  const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+  const auto through_the_middle = [&](int axis) {
+    return MirrorPlane{axis, 0.5 * (V.col(axis).minCoeff() + V.col(axis).maxCoeff())};
+  };
+  const auto all_mated = [](const std::vector<int>& mates) {
+    return std::none_of(mates.begin(), mates.end(), [](int mate) { return mate < 0; });
+  };
   std::optional<MirrorPlane> plane;
-  double bone_tolerance = 0.02;
-  if (const int axis = result.fit.mirror_axis; axis >= 0) {
-    plane = MirrorPlane{axis, 0.5 * (V.col(axis).minCoeff() + V.col(axis).maxCoeff())};
+  std::vector<int> mates;
+  if (result.fit.mirror_axis >= 0) {
+    plane = through_the_middle(result.fit.mirror_axis);
+    mates = group_mates(result.group_names, group_bones, *plane, 0.02 * diagonal);
   } else if (options.mirror && !joints_moved) {
-    plane = mirror_plane(V, T, 0.005 * (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm());
-    bone_tolerance = 0.001;
+    for (int axis = 0; axis < 3 && !plane; ++axis) {
+      mates = group_mates(result.group_names, group_bones, through_the_middle(axis), 0.001 * diagonal);
+      if (!all_mated(mates)) continue;
+      const std::optional<MirrorPlane> mesh_plane = mirror_plane(V, T, 0.005 * diagonal);
+      if (!mesh_plane || mesh_plane->axis != axis) break;
+      plane = mesh_plane;
+    }
   }
-  if (plane) {
-    std::vector<std::pair<Vec3, Vec3>> group_bones(result.group_names.size());
-    for (int b : result.graph.fitted_bones) group_bones[group_of_bone[b]] = result.head_tail[b];
-    if (mirror_weights(V, *plane, result.group_names, group_bones, bone_tolerance, by_group))
-      for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i) result.vertex_labels[i] = by_group.segment(i, 0);
-  }
+  if (plane && mirror_weights(V, *plane, mates, by_group))
+    for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i) result.vertex_labels[i] = by_group.segment(i, 0);
   return result;
 }
 

@@ -14,50 +14,43 @@ namespace {
 
 constexpr double vertex_tolerance = 1e-5;  // of the diagonal: a vertex's image found among the vertices
 
-// Per group its mate, or -1 for none: the group of the flipped name, as Mirror pairs bones (Arm.L, Arm.R); for a name
-// without a side (Spine, Bone.001, Foot.L_end), the group whose bone lies nearest the mirror image of its own, within
-// `tolerance`, each the other's (a bone on the plane its own).
-std::vector<int> group_mates(const std::vector<std::string>& names, const std::vector<std::pair<Vec3, Vec3>>& bones,
-                             const MirrorPlane& plane, double tolerance) {
-  std::vector<int> nearest(names.size(), -1);
-  for (std::size_t g = 0; g < names.size(); ++g) {
-    const Vec3 head = plane.mirrored(bones[g].first), tail = plane.mirrored(bones[g].second);
-    double best = tolerance;
-    for (std::size_t h = 0; h < names.size(); ++h) {
-      const double off = std::max((bones[h].first - head).norm(), (bones[h].second - tail).norm());
-      if (off <= best) best = off, nearest[g] = static_cast<int>(h);
-    }
-  }
-  std::vector<int> mate(names.size(), -1);
-  for (std::size_t g = 0; g < names.size(); ++g) {
-    const std::string other = flipped_side_name(names[g]);
-    if (const auto it = std::find(names.begin(), names.end(), other); !other.empty() && it != names.end())
-      mate[g] = static_cast<int>(it - names.begin());
-    else if (nearest[g] >= 0 && nearest[nearest[g]] == static_cast<int>(g))
-      mate[g] = nearest[g];
-  }
-  return mate;
+double distance_to_image(const std::pair<Vec3, Vec3>& bone, const std::pair<Vec3, Vec3>& other,
+                         const MirrorPlane& plane) {
+  return std::max((other.first - plane.mirrored(bone.first)).norm(),
+                  (other.second - plane.mirrored(bone.second)).norm());
 }
 
 }  // namespace
 
-bool mirror_weights(const Points& V, const MirrorPlane& plane, const std::vector<std::string>& group_names,
-                    const std::vector<std::pair<Vec3, Vec3>>& group_bones, double bone_tolerance,
-                    VertexWeights& weights) {
+std::vector<int> group_mates(const std::vector<std::string>& names, const std::vector<std::pair<Vec3, Vec3>>& bones,
+                             const MirrorPlane& plane, double tolerance) {
+  std::vector<int> nearest(names.size(), -1);
+  for (std::size_t g = 0; g < names.size(); ++g) {
+    double best = tolerance;
+    for (std::size_t h = 0; h < names.size(); ++h)
+      if (const double off = distance_to_image(bones[g], bones[h], plane); off <= best)
+        best = off, nearest[g] = static_cast<int>(h);
+  }
+  std::vector<int> mate(names.size(), -1);
+  for (std::size_t g = 0; g < names.size(); ++g) {
+    const std::string other = flipped_side_name(names[g]);
+    if (const auto it = std::find(names.begin(), names.end(), other); !other.empty() && it != names.end()) {
+      const int h = static_cast<int>(it - names.begin());
+      if (distance_to_image(bones[g], bones[h], plane) <= tolerance) mate[g] = h;
+    } else if (nearest[g] >= 0 && nearest[nearest[g]] == static_cast<int>(g)) {
+      mate[g] = nearest[g];
+    }
+  }
+  return mate;
+}
+
+bool mirror_weights(const Points& V, const MirrorPlane& plane, const std::vector<int>& mate, VertexWeights& weights) {
   if (V.rows() == 0) return true;
-  const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
-  const std::vector<int> mate = group_mates(group_names, group_bones, plane, bone_tolerance * diagonal);
-  const auto mirrored_bone = [&](int g) {  // the mate's bone lies within the tolerance of the image of g's
-    const auto& [head, tail] = group_bones[g];
-    const auto& [mate_head, mate_tail] = group_bones[mate[g]];
-    return std::max((mate_head - plane.mirrored(head)).norm(), (mate_tail - plane.mirrored(tail)).norm()) <=
-           bone_tolerance * diagonal;
-  };
   for (Eigen::Index i = 0; i < weights.segment.rows(); ++i)
     for (int k = 0; k < weights_per_vertex; ++k)
-      if (const int g = weights.segment(i, k);
-          g >= 0 && (g >= static_cast<int>(mate.size()) || mate[g] < 0 || !mirrored_bone(g)))
+      if (const int g = weights.segment(i, k); g >= 0 && (g >= static_cast<int>(mate.size()) || mate[g] < 0))
         return false;
+  const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
 
   std::vector<indexed_points::Point> points;
   std::vector<int> index(V.rows());

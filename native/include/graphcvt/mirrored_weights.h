@@ -15,16 +15,18 @@
 
 namespace graphcvt {
 
+// Per group (its name and its bone's head and tail) its mate across `plane`, or -1 for none: the group of the
+// flipped name (mirror_symmetry.h: Arm.L, Arm.R) if its bone lies within `tolerance` (a length) of the image of this
+// one's; for a name without a side (Spine, Bone.001, Foot.L_end), the group whose bone lies nearest the image of its
+// own, within `tolerance`, each the other's (a bone on the plane its own).
+std::vector<int> group_mates(const std::vector<std::string>& names, const std::vector<std::pair<Vec3, Vec3>>& bones,
+                             const MirrorPlane& plane, double tolerance);
+
 // Each vertex of V whose mirror image across `plane` is a vertex (within 1e-5 of V's diagonal) gets the mean of its
-// weights and its image's, each of the image's groups taken to its mate: the group of the flipped name
-// (mirror_symmetry.h: Arm.L, Arm.R), or for a name without a side the group whose bone (head, tail in `group_bones`)
-// lies nearest the mirror image of its own, within `bone_tolerance` of the diagonal, each the other's. The mean
-// keeps the four largest, drops those under 0.025 of their sum and sums to 1, as the heat's weights do. A vertex
-// without an image keeps its weights.
-// @return false, with `weights` unchanged, where a group that some vertex uses has no mate, or one whose bone lies
-//         more than `bone_tolerance` of the diagonal from the mirror image of its own (the bones are not symmetric)
-bool mirror_weights(const Points& V, const MirrorPlane& plane, const std::vector<std::string>& group_names,
-                    const std::vector<std::pair<Vec3, Vec3>>& group_bones, double bone_tolerance,
-                    VertexWeights& weights);
+// weights and its image's, each of the image's groups taken to its mate (group_mates). The mean keeps the four
+// largest, drops those under 0.025 of their sum and sums to 1, as the heat's weights do. A vertex without an image
+// keeps its weights.
+// @return false, with `weights` unchanged, where a group that some vertex uses has no mate
+bool mirror_weights(const Points& V, const MirrorPlane& plane, const std::vector<int>& mates, VertexWeights& weights);
 
 }  // namespace graphcvt

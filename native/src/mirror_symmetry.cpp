@@ -115,10 +115,13 @@ MirrorPairs mirror_pairs(const Points& X, const Segments& E, const MirrorPlane& 
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n && open[i]; ++j)
       if (open[j] && apart(i, j) < distance[i]) distance[i] = apart(i, j), nearest[i] = j;
+  // A joint's image ends as many bones: a wing tip is not the image of the other wing's fourth joint.
+  std::vector<int> valence(n, 0);
+  for (Eigen::Index e = 0; e < E.rows(); ++e) ++valence[E(e, 0)], ++valence[E(e, 1)];
   for (int i = 0; i < n; ++i) {
     const int j = nearest[i];
     if (j == i && distance[i] <= tolerance) on_plane[i] = true;
-    if (j > i && nearest[j] == i && distance[i] <= tolerance) pairs.emplace_back(i, j);
+    if (j > i && nearest[j] == i && distance[i] <= tolerance && valence[i] == valence[j]) pairs.emplace_back(i, j);
   }
   // A bone lying across the plane, short enough that both its ends pass for joints on it, would collapse: its ends
   // are each other's image instead.

@@ -122,6 +122,19 @@ TEST(mirror_symmetry, known_pairs_win_over_positions_and_a_short_bone_across_the
   EXPECT_EQ(mirror_pairs(across, bone, plane, 0.1), (MirrorPairs{{0, 1}}));  // each other's image, not on it
 }
 
+TEST(mirror_symmetry, a_chain_tip_is_not_the_image_of_a_joint_inside_the_other_chain) {
+  // The T's arms, the right one a bone longer (as the Eagle's artist drew one wing with five bones, the other
+  // with four): the left tip 4 lies at the image of the right elbow 3, but 3 ends two bones and 4 one.
+  Points X(6, 3);
+  X << 0, 0, 0, 0, 0, 1, 0, 0, 1.5, 0.6, 0, 1, -0.61, 0, 1, 1.2, 0, 1;
+  Segments E(5, 2);
+  E << 0, 1, 1, 2, 1, 3, 1, 4, 3, 5;
+  const MirrorPlane plane{0, 0};
+  EXPECT_EQ(mirror_pairs(X, E, plane, 0.1), (MirrorPairs{{0, 0}, {1, 1}, {2, 2}}));
+  Segments even = E.topRows(4);  // without the extra bone they are each other's image
+  EXPECT_EQ(mirror_pairs(X, even, plane, 0.1), (MirrorPairs{{3, 4}, {0, 0}, {1, 1}, {2, 2}}));
+}
+
 TEST(mirror_symmetry, a_joint_paired_with_two_on_the_other_side_meets_their_mean) {
   // An artist's rig connected at the elbow on one side only: the left elbow is one joint, the right one two.
   Points X(3, 3);

@@ -42,9 +42,10 @@ std::string flipped_side_name(const std::string& name);
 
 // Pairs (i, j) of joints that are each other's mirror image, (i, i) for a joint on the plane. `known` pairs come
 // first (fit_bones: by bone names), a known (i, i) only within `tolerance` of its image. Every joint in none is
-// paired by position: i and j when each is the other's nearest mirror image, within `tolerance`, and i with itself
-// when it is its own nearest, within `tolerance` of its image. A segment of `E` (the bones; links may shorten) whose
-// two ends would both go onto the plane, halving its length, pairs its ends with each other instead.
+// paired by position: i and j when each is the other's nearest mirror image, within `tolerance`, and both end as many
+// segments of `E`; and i with itself when it is its own nearest, within `tolerance` of its image. A segment of `E`
+// (the bones; links may shorten) whose two ends would both go onto the plane, halving its length, pairs its ends
+// with each other instead.
 using MirrorPairs = std::vector<std::pair<int, int>>;
 MirrorPairs mirror_pairs(const Points& X, const Segments& E, const MirrorPlane& plane, double tolerance,
                          const MirrorPairs& known = {});

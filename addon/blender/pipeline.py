@@ -63,7 +63,8 @@ def prepare(context, armature, meshes, options):
         except ValueError:
             return False  # the fit itself names what is wrong with these bones or meshes
 
-    placement = first_placement(options.align if options.move_bones else "OFF", fitted, soup.V, faces_across)
+    placement = first_placement(options.align if options.move_bones else "OFF", fitted, soup.face_vertices(),
+                                faces_across)
     engine_bones = placed_bones(placement)
     notes += [placement.note] if placement.note else []
     notes += other_armature_notes(armature, meshes) if options.bind else []

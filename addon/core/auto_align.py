@@ -34,7 +34,8 @@ class FirstPlacement:
 
 def first_placement(choice, joints, vertices, faces_across=lambda placement: False):
     """@param choice one of CHOICES
-    @param joints (n, 3) ends of the bones to fit, vertices (m, 3), in one space
+    @param joints (n, 3) ends of the bones to fit, vertices (m, 3) of the meshes' faces (Soup.face_vertices), in one
+           space
     @param faces_across asked for AUTO, with the placement so far: whether the armature placed so has its left-right
            axis along the meshes' front-back one (graphcvt.faces_across), which Align First turns
     @return FirstPlacement"""

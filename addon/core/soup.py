@@ -36,6 +36,14 @@ class Soup:
     names: list
     label_slices: list
 
+    def face_vertices(self):
+        """The rows of V that some triangle uses: what the meshes' extent is measured on. A vertex in no face (a
+        loose one, or a label-only one) is no part of the surface, and one far off would make the meshes look
+        huge."""
+        used = np.zeros(len(self.V), dtype=bool)
+        used[self.T.ravel()] = True
+        return self.V[used]
+
     def labels_of(self, labels):
         """Split one label (or one row of labels) per row of V into one array per part, in the parts' vertex
         order."""

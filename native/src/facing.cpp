@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "graphcvt/domain.h"
 #include "graphcvt/polygon_clip.h"
 #include "graphcvt/surface_distance.h"
 
@@ -95,7 +96,7 @@ Facing faced_to_mesh(const Points& V, const Triangles& T, const Points& X, const
   Facing facing{X};
   const int rig_left_right = left_right_axis(X, pairs);
   if (rig_left_right < 0 || V.rows() == 0 || X.rows() == 0) return facing;
-  const Vec3 lo = V.colwise().minCoeff(), hi = V.colwise().maxCoeff();
+  const auto [lo, hi] = soup_bounding_box(V, T);
   // The mesh's left-right axis: its mirror plane as Mirror finds it, else a rougher one (a character posed a little
   // off its symmetry, as the Zombie's arms are, or with an uneven part, as the Peach's leaf, still faces one way).
   const SurfaceDistance surface(V, T);  // one tree for both planes
@@ -114,27 +115,27 @@ Facing faced_to_mesh(const Points& V, const Triangles& T, const Points& X, const
   facing.guessed = !(std::abs(feet[forward]) > 0.01 * height && toes.norm() > 0.01 * height);
   facing.quarter_turns = facing.guessed || say > 0 ? +1 : -1;
 
-  facing.placed_on_the_box = placed_on_the_mesh_box(V, X);
-  facing.joints = turned_to_face(V, X, facing.quarter_turns, facing.placed_on_the_box);
+  facing.placed_on_the_box = placed_on_the_mesh_box(V, T, X);
+  facing.joints = turned_to_face(V, T, X, facing.quarter_turns, facing.placed_on_the_box);
   return facing;  // Align First's one scale and translation follow
 }
 
-bool placed_on_the_mesh_box(const Points& V, const Points& X) {
-  if (V.rows() == 0 || X.rows() == 0) return false;
-  const Vec3 rig = X.colwise().maxCoeff() - X.colwise().minCoeff(),
-             mesh = V.colwise().maxCoeff() - V.colwise().minCoeff();
+bool placed_on_the_mesh_box(const Points& V, const Triangles& T, const Points& X) {
+  if (T.rows() == 0 || X.rows() == 0) return false;
+  const auto [mesh_lo, mesh_hi] = soup_bounding_box(V, T);
+  const Vec3 rig = X.colwise().maxCoeff() - X.colwise().minCoeff(), mesh = mesh_hi - mesh_lo;
   if (!(rig.x() > 0 && rig.y() > 0 && mesh.x() > 0 && mesh.y() > 0)) return false;
   // How much longer each footprint is along x than along y, as a logarithm: > 0 longer along x.
   const double rig_lean = std::log(rig.x() / rig.y()), mesh_lean = std::log(mesh.x() / mesh.y());
   return std::min(std::abs(rig_lean), std::abs(mesh_lean)) > std::log(1.1) && rig_lean * mesh_lean > 0;
 }
 
-Points turned_to_face(const Points& V, const Points& X, int sign, bool place_on_the_box) {
+Points turned_to_face(const Points& V, const Triangles& T, const Points& X, int sign, bool place_on_the_box) {
   Points turned = turned_a_quarter(X, sign);
-  if (!place_on_the_box || V.rows() == 0 || X.rows() == 0) return turned;
+  if (!place_on_the_box || T.rows() == 0 || X.rows() == 0) return turned;
   // The paper's placement (section 5, "Initialization", after [BP07]) along the two axes the turn swapped.
   const Vec3 lo = turned.colwise().minCoeff(), hi = turned.colwise().maxCoeff();
-  const Vec3 mesh_lo = V.colwise().minCoeff(), mesh_hi = V.colwise().maxCoeff();
+  const auto [mesh_lo, mesh_hi] = soup_bounding_box(V, T);
   for (int a : {0, 1})
     if (hi[a] > lo[a])
       turned.col(a) =

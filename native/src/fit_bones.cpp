@@ -76,7 +76,7 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   if (facing.guessed && !result.fit.cancelled) {
     // Neither feet nor toes say which way: the other quarter turn is fitted too, and the lower energy wins.
     FitResult other =
-        fit_graph(V, T, turned_to_face(V, result.graph.joints, -facing.quarter_turns, facing.placed_on_the_box),
+        fit_graph(V, T, turned_to_face(V, T, result.graph.joints, -facing.quarter_turns, facing.placed_on_the_box),
                   result.graph.segments, fit_options);
     if (other.cancelled || other.energy_history.back() < result.fit.energy_history.back())
       result.fit = std::move(other), facing.quarter_turns = -facing.quarter_turns;
@@ -169,10 +169,9 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   // (S with them 91.97% -> 91.38% at 2%).
   std::vector<std::pair<Vec3, Vec3>> group_bones(result.group_names.size());
   for (int b : result.graph.fitted_bones) group_bones[group_of_bone[b]] = result.head_tail[b];
-  const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
-  const auto through_the_middle = [&](int axis) {
-    return MirrorPlane{axis, 0.5 * (V.col(axis).minCoeff() + V.col(axis).maxCoeff())};
-  };
+  const auto [lo, hi] = soup_bounding_box(V, T);
+  const double diagonal = (hi - lo).norm();
+  const auto through_the_middle = [&](int axis) { return MirrorPlane{axis, 0.5 * (lo[axis] + hi[axis])}; };
   const auto all_mated = [](const std::vector<int>& mates) {
     return std::none_of(mates.begin(), mates.end(), [](int mate) { return mate < 0; });
   };
@@ -190,7 +189,7 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
       plane = mesh_plane;
     }
   }
-  if (plane && mirror_weights(V, *plane, mates, by_group))
+  if (plane && mirror_weights(V, T, *plane, mates, by_group))
     for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i) result.vertex_labels[i] = by_group.segment(i, 0);
   return result;
 }

@@ -90,7 +90,7 @@ std::vector<CGAL::Triple<int, int, int>> loop_patch(const Points& V, const std::
 }  // namespace
 
 std::vector<std::pair<int, int>> unmatched_edges(const Points& V, const Triangles& T) {
-  return unmatched_edges(position_ids(V), T);
+  return unmatched_edges(position_ids(V, T), T);
 }
 
 std::vector<std::pair<int, int>> unmatched_edges(const std::vector<int>& id, const Triangles& T) {
@@ -131,7 +131,7 @@ std::vector<std::pair<int, int>> unmatched_edges(const std::vector<int>& id, con
 
 HoleFill fill_holes(const Points& V, const Triangles& T) {
   HoleFill fill;
-  const std::vector<int> id = position_ids(V);
+  const std::vector<int> id = position_ids(V, T);
   const std::vector<std::pair<int, int>> edges = unmatched_edges(id, T);
   fill.edges = static_cast<int>(edges.size());
   if (edges.empty()) return fill;

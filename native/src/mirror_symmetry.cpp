@@ -4,6 +4,7 @@
 #include <cctype>
 #include <limits>
 
+#include "graphcvt/domain.h"
 #include "graphcvt/surface_distance.h"
 
 namespace graphcvt {
@@ -54,11 +55,8 @@ std::optional<MirrorPlane> mirror_plane(const Points& V, const Triangles& T, dou
 
 std::optional<MirrorPlane> mirror_plane(const std::function<bool(const Vec3&)>& near_surface, const Points& V,
                                         const Triangles& T, double min_share, int probes) {
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (Eigen::Index t = 0; t < T.rows(); ++t)
-    for (int c = 0; c < 3; ++c)
-      lo = lo.cwiseMin(V.row(T(t, c)).transpose()), hi = hi.cwiseMax(V.row(T(t, c)).transpose());
-  if (V.rows() == 0) return std::nullopt;
+  if (V.rows() == 0 || T.rows() == 0) return std::nullopt;
+  const auto [lo, hi] = soup_bounding_box(V, T);
   const Eigen::Index stride = std::max<Eigen::Index>(1, V.rows() / std::max(1, probes));
   std::optional<MirrorPlane> best;
   double best_share = 0;

@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "graphcvt/domain.h"
 #include "indexed_point_tree.h"
 #include "top_weights.h"
 
@@ -44,13 +45,15 @@ std::vector<int> group_mates(const std::vector<std::string>& names, const std::v
   return mate;
 }
 
-bool mirror_weights(const Points& V, const MirrorPlane& plane, const std::vector<int>& mate, VertexWeights& weights) {
+bool mirror_weights(const Points& V, const Triangles& T, const MirrorPlane& plane, const std::vector<int>& mate,
+                    VertexWeights& weights) {
   if (V.rows() == 0) return true;
   for (Eigen::Index i = 0; i < weights.segment.rows(); ++i)
     for (int k = 0; k < weights_per_vertex; ++k)
       if (const int g = weights.segment(i, k); g >= 0 && (g >= static_cast<int>(mate.size()) || mate[g] < 0))
         return false;
-  const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+  const auto [lo, hi] = soup_bounding_box(V, T);
+  const double diagonal = (hi - lo).norm();
 
   std::vector<indexed_points::Point> points;
   std::vector<int> index(V.rows());

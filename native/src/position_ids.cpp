@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "graphcvt/domain.h"
 #include "indexed_point_tree.h"
 
 namespace graphcvt {
@@ -21,7 +22,7 @@ bool lexicographically_less(const Points& V, int a, int b) {
 
 }  // namespace
 
-std::vector<int> position_ids(const Points& V) {
+std::vector<int> position_ids(const Points& V, const Triangles& T) {
   // Equal rows first, by sorting: most copies of a vertex are exact.
   std::vector<int> order(V.rows());
   std::iota(order.begin(), order.end(), 0);
@@ -40,8 +41,8 @@ std::vector<int> position_ids(const Points& V) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  const double tolerance =
-      V.rows() > 0 ? weld_fraction * (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm() : 0.0;
+  const auto [lo, hi] = soup_bounding_box(V, T);
+  const double tolerance = T.rows() > 0 ? weld_fraction * (hi - lo).norm() : 0.0;
   if (tolerance > 0 && first.size() > 1) {
     std::vector<Point> points;
     std::vector<int> index(first.size());

@@ -39,7 +39,7 @@ struct WeldedSoup {
 
 WeldedSoup weld_positions(const Points& V, const Triangles& T) {
   WeldedSoup soup;
-  soup.weld = position_ids(V);
+  soup.weld = position_ids(V, T);
   const int count = V.rows() > 0 ? *std::max_element(soup.weld.begin(), soup.weld.end()) + 1 : 0;
   soup.positions.resize(count, 3);
   std::vector<bool> placed(count, false);
@@ -201,7 +201,8 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
 
   // (L + A H) w_e = A H p_e: the cotangent Laplacian L (weights floored just above zero, so that every triangle
   // keeps its vertices joined and the system is positive definite), A the lumped areas, H_i = kappa n_i / d_i^2.
-  const double diagonal = (P.colwise().maxCoeff() - P.colwise().minCoeff()).norm();
+  const auto [lo, hi] = soup_bounding_box(V, T);
+  const double diagonal = (hi - lo).norm();
   std::vector<double> source(n, 0.0);
   for (int i = 0; i < n; ++i) {
     const double d = std::max(seen[i].distance, 1e-6 * diagonal);
@@ -219,7 +220,7 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
   }
   Eigen::SparseMatrix<double> L(n, n);
   L.setFromTriplets(entries.begin(), entries.end());
-  const double floor = 1e-8 * std::max(1.0, L.coeffs().cwiseAbs().maxCoeff());
+  const double floor = 1e-8 * std::max(1.0, L.nonZeros() > 0 ? L.coeffs().cwiseAbs().maxCoeff() : 0.0);
   for (Eigen::Index k = 0; k < L.nonZeros(); ++k) L.coeffs()[k] = std::min(L.coeffs()[k], -floor);
   const Eigen::VectorXd row_sums = -(L * Eigen::VectorXd::Ones(n));
   Eigen::SparseMatrix<double> diagonal_part(n, n);

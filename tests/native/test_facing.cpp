@@ -151,14 +151,14 @@ Points joints_of(const std::vector<Bone>& bones) {
 
 TEST(facing, a_rig_placed_on_the_mesh_box_is_told_by_its_footprint) {
   const Mesh mesh = blocky_character();  // 0.7 along x, 2.8 along y (the arms)
-  EXPECT_TRUE(placed_on_the_mesh_box(mesh.V, joints_of(squeezed_onto(mesh, template_facing_minus_y()))));
-  EXPECT_FALSE(placed_on_the_mesh_box(mesh.V, joints_of(template_facing_minus_y())));  // its own, 2.4 by 0.3
-  Points square(2, 3);                                                                 // 1 by 1.05: says nothing
+  EXPECT_TRUE(placed_on_the_mesh_box(mesh.V, mesh.T, joints_of(squeezed_onto(mesh, template_facing_minus_y()))));
+  EXPECT_FALSE(placed_on_the_mesh_box(mesh.V, mesh.T, joints_of(template_facing_minus_y())));  // its own, 2.4 by 0.3
+  Points square(2, 3);  // 1 by 1.05: says nothing
   square << 0, 0, 0, 1, 1.05, 1;
-  EXPECT_FALSE(placed_on_the_mesh_box(mesh.V, square));
+  EXPECT_FALSE(placed_on_the_mesh_box(mesh.V, mesh.T, square));
   Points flat(2, 3);  // no extent along y
   flat << 0, 0, 0, 1, 0, 1;
-  EXPECT_FALSE(placed_on_the_mesh_box(mesh.V, flat));
+  EXPECT_FALSE(placed_on_the_mesh_box(mesh.V, mesh.T, flat));
 }
 
 TEST(facing, a_template_squeezed_into_the_mesh_box_across_it_is_placed_on_the_box_again_when_turned) {

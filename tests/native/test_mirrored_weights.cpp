@@ -32,6 +32,7 @@ double weight(const VertexWeights& weights, Eigen::Index vertex, int group) {
 const MirrorPlane plane{0, 0.0};
 // A vertex, its mirror image, one on the plane, and one whose image is no vertex.
 const Points V = (Points(4, 3) << 1, 0, 0, -1, 0, 0, 0, 1, 0, 2, 5, 5).finished();
+const Triangles T = (Triangles(2, 3) << 0, 1, 3, 1, 2, 3).finished();  // they only size the box
 const std::vector<std::pair<Vec3, Vec3>> bones = {
     {Vec3(0.2, 0, 0), Vec3(1.5, 0, 0)}, {Vec3(-0.2, 0, 0), Vec3(-1.5, 0, 0)}, {Vec3(0, -1, 0), Vec3(0, 1, 0)}};
 
@@ -40,7 +41,7 @@ TEST(mirrored_weights, each_vertex_gets_the_mean_with_its_image_taken_to_the_mat
                                                 std::vector<std::string>{"Bone", "Bone.001", "Bone.002"}}) {
     // By name, and (no side in any name) by the bones' positions.
     VertexWeights weights = weights_of({{{0, 0.8}, {2, 0.2}}, {{1, 0.6}, {2, 0.4}}, {{0, 0.3}, {2, 0.7}}, {{0, 1.0}}});
-    ASSERT_TRUE(mirror_weights(V, plane, group_mates(names, bones, plane, 0.02), weights)) << names[0];
+    ASSERT_TRUE(mirror_weights(V, T, plane, group_mates(names, bones, plane, 0.02), weights)) << names[0];
     EXPECT_NEAR(weight(weights, 0, 0), 0.7, 1e-15) << names[0];
     EXPECT_NEAR(weight(weights, 0, 2), 0.3, 1e-15) << names[0];
     EXPECT_NEAR(weight(weights, 1, 1), 0.7, 1e-15) << names[0];
@@ -56,7 +57,8 @@ TEST(mirrored_weights, each_vertex_gets_the_mean_with_its_image_taken_to_the_mat
 TEST(mirrored_weights, a_used_group_without_a_mate_leaves_the_weights_as_they_are) {
   VertexWeights weights = weights_of({{{0, 0.8}, {1, 0.2}}, {{1, 1.0}}, {{1, 1.0}}, {{0, 1.0}}});
   const VertexWeights before = weights;
-  EXPECT_FALSE(mirror_weights(V, plane, group_mates({"arm.L", "spine"}, {bones[0], bones[2]}, plane, 0.02), weights));
+  EXPECT_FALSE(
+      mirror_weights(V, T, plane, group_mates({"arm.L", "spine"}, {bones[0], bones[2]}, plane, 0.02), weights));
   EXPECT_EQ(weights.segment, before.segment);
   EXPECT_EQ(weights.weight, before.weight);
 }

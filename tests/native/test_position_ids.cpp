@@ -30,15 +30,37 @@ TEST(position_ids, copies_a_rounding_apart_share_an_id_and_ids_follow_lexicograp
       1, 1, 1 + 1e-9,  // a rounding from the first
       1, 1, 1,         // an exact copy of it
       1, 1 + 1e-3, 1;  // a modelling distance away (diagonal 1.7)
-  const std::vector<int> id = position_ids(V);
+  const Triangles T = (Triangles(2, 3) << 0, 1, 4, 2, 3, 1).finished();
+  const std::vector<int> id = position_ids(V, T);
   EXPECT_EQ(id, (std::vector<int>{1, 0, 1, 1, 2}));
 }
 
 TEST(position_ids, a_chain_of_near_copies_is_one_position) {
   Points V(4, 3);
   V << 0, 0, 0, 10, 0, 0, 10 + 8e-6, 0, 0, 10 + 16e-6, 0, 0;  // diagonal 10: each 0.8e-6 of it from the next
-  const std::vector<int> id = position_ids(V);
+  const Triangles T = (Triangles(1, 3) << 0, 1, 3).finished();
+  const std::vector<int> id = position_ids(V, T);
   EXPECT_EQ(id, (std::vector<int>{0, 1, 1, 1}));
+}
+
+TEST(position_ids, a_vertex_of_no_triangle_far_off_neither_welds_the_soup_nor_changes_its_weights) {
+  // Blender meshes keep loose vertices (in no face). One a million diagonals off made the box 1.7e6 across, the
+  // tolerance 1.7, and welded the whole bar into one point: the heat crashed on a soup with no triangle left.
+  const Mesh bar = tessellated_box(Vec3(0, 0, 0), Vec3(4, 1, 1), 3);
+  Points V(bar.V.rows() + 1, 3);
+  V << bar.V, Vec3::Constant(1e6).transpose();
+  std::vector<int> expected = position_ids(bar.V, bar.T);
+  expected.push_back(static_cast<int>(bar.V.rows()));  // its own position, the lexicographically last
+  EXPECT_EQ(position_ids(V, bar.T), expected);
+  EXPECT_TRUE(is_closed(V, bar.T));
+
+  const Points X = (Points(3, 3) << 0.5, 0.5, 0.5, 2, 0.5, 0.5, 3.5, 0.5, 0.5).finished();
+  const VertexWeights alone = heat_weights(bar.V, bar.T, X, chain(3)), with_it = heat_weights(V, bar.T, X, chain(3));
+  EXPECT_EQ(with_it.segment.topRows(bar.V.rows()), alone.segment);
+  EXPECT_LT((with_it.weight.topRows(bar.V.rows()) - alone.weight).cwiseAbs().maxCoeff(), 1e-12);
+  const auto last = with_it.weight.bottomRows(1);
+  EXPECT_TRUE(last.allFinite());
+  EXPECT_NEAR(last.sum(), 1.0, 1e-12);  // all of it to a segment, as Automatic Weights gives a loose vertex
 }
 
 TEST(position_ids, a_soup_a_rounding_apart_is_closed_and_weights_as_the_exact_one) {

@@ -5,6 +5,7 @@
 #include "graphcvt/clipped_cells.h"
 #include "graphcvt/domain.h"
 #include "graphcvt/fit.h"
+#include "graphcvt/fit_bones.h"
 #include "test_meshes.h"
 
 namespace graphcvt::testing {
@@ -70,6 +71,36 @@ TEST(robustness, skinny_triangles_give_the_same_cells_and_fit) {
 
 TEST(robustness, duplicated_vertices_change_nothing) {
   expect_robust(with_duplicated_vertices(clean_solid()), "duplicated", 1e-9, 1e-6);
+}
+
+TEST(robustness, loose_vertices_far_off_change_nothing) {
+  // Blender meshes keep vertices in no face. Two of them, a million sizes off, sized every box the fit took from
+  // all of V (the weld's tolerance, the mirror plane, the facing, the mirrored weights): the solid welded into one
+  // point and the heat crashed. The solid's bones and weights are now those without them, bit for bit; the loose
+  // vertices take their nearest bone.
+  const Mesh solid = clean_solid();
+  Mesh loose = solid;
+  loose.V.conservativeResize(solid.V.rows() + 2, 3);
+  loose.V.bottomRows(2) << 1e6, 1e6, 1e6, -2e6, 0.3, 0;
+  std::vector<Bone> bones(3);
+  bones[0].name = "arm.L", bones[0].head = Vec3(0.05, 0, 0.15), bones[0].tail = Vec3(0.3, 0.5, 0.15);
+  bones[1].name = "leg", bones[1].parent = "arm.L", bones[1].head = bones[0].head, bones[1].tail = Vec3(-0.6, 0, 0.15);
+  bones[2].name = "arm.R", bones[2].parent = "arm.L", bones[2].head = bones[0].head;
+  bones[2].tail = Vec3(0.3, -0.5, 0.15);
+  for (const bool move_joints : {true, false}) {
+    FitOptions options;
+    options.threads = 1;
+    options.move_joints = move_joints;
+    options.align = move_joints;
+    const BoneFitResult reference = fit_bones(solid.V, solid.T, bones, options),
+                        fit = fit_bones(loose.V, loose.T, bones, options);
+    EXPECT_EQ(fit.head_tail, reference.head_tail) << move_joints;
+    EXPECT_EQ(fit.vertex_weights.segment.topRows(solid.V.rows()), reference.vertex_weights.segment) << move_joints;
+    EXPECT_EQ(fit.vertex_weights.weight.topRows(solid.V.rows()), reference.vertex_weights.weight) << move_joints;
+    EXPECT_TRUE(fit.vertex_weights.weight.allFinite());
+    for (const Eigen::Index i : {solid.V.rows(), solid.V.rows() + 1})
+      EXPECT_DOUBLE_EQ(fit.vertex_weights.weight.row(i).sum(), 1.0) << move_joints;
+  }
 }
 
 TEST(robustness, inward_soup_is_flipped_and_fits_the_same) {

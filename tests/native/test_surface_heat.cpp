@@ -102,6 +102,17 @@ TEST(surface_heat, a_vertex_of_no_triangle_goes_to_its_nearest_segment) {
   EXPECT_EQ(heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E).back(), 1);
 }
 
+TEST(surface_heat, a_soup_whose_every_triangle_repeats_a_corner_gives_each_vertex_its_nearest_segment) {
+  // No triangle is left to diffuse over (this crashed on the empty Laplacian): every vertex stands alone.
+  const Points V = (Points(3, 3) << 0, 0, 0, 1, 0, 0, 2, 0, 0).finished();
+  const Triangles T = (Triangles(1, 3) << 0, 0, 1).finished();
+  const Points X = (Points(3, 3) << -0.6, 0, 0, 0.5, 0, 0, 2.5, 0, 0).finished();
+  const VertexWeights weights = heat_weights(V, T, X, chain(3));
+  EXPECT_EQ(weights.segment.col(0), Eigen::Vector3i(0, 1, 1));
+  EXPECT_TRUE(weights.weight.allFinite());
+  for (Eigen::Index i = 0; i < 3; ++i) EXPECT_NEAR(weights.weight.row(i).sum(), 1.0, 1e-12);
+}
+
 TEST(surface_heat, one_and_two_threads_give_the_same_bits) {
   const Mesh mesh = merged(Bar().mesh, tessellated_box(Vec3(4.5, 0, 0), Vec3(5, 1, 1), 2));
   const Bar bar;

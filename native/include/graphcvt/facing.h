@@ -27,15 +27,15 @@ Vec3 toe_direction(const Points& X, const Segments& bones);
 // X turned a quarter about the vertical through its bbox centre: sign +1 counter-clockwise seen from above (x to y).
 Points turned_a_quarter(const Points& X, int sign);
 
-// Whether the rig X was placed on the mesh V's bounding box as it stands: its footprint (its joints' extents along x
-// and y) and the mesh's are each more than 10% longer one way than the other, and the same way. Then a rig facing
-// across the mesh has had its arms fitted into the mesh's depth (the cross cases' per-axis map does that), and its
-// proportions are the box's, not its own. A nearly square footprint says nothing.
-bool placed_on_the_mesh_box(const Points& V, const Points& X);
+// Whether the rig X was placed on the mesh's bounding box (soup_bounding_box of V, T) as it stands: its footprint (its
+// joints' extents along x and y) and the mesh's are each more than 10% longer one way than the other, and the same way.
+// Then a rig facing across the mesh has had its arms fitted into the mesh's depth (the cross cases' per-axis map does
+// that), and its proportions are the box's, not its own. A nearly square footprint says nothing.
+bool placed_on_the_mesh_box(const Points& V, const Triangles& T, const Points& X);
 
-// X turned a quarter (turned_a_quarter) to face the mesh V; with `place_on_the_box`, the turned joints' bounding box
+// X turned a quarter (turned_a_quarter) to face the mesh V, T; with `place_on_the_box`, the turned joints' bounding box
 // is then placed on the mesh's along x and y, as the paper places its templates (section 5, after [BP07]).
-Points turned_to_face(const Points& V, const Points& X, int sign, bool place_on_the_box);
+Points turned_to_face(const Points& V, const Triangles& T, const Points& X, int sign, bool place_on_the_box);
 
 struct Facing {
   Points joints;                   // turned and placed, or X as it was

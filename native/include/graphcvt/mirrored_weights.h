@@ -22,11 +22,13 @@ namespace graphcvt {
 std::vector<int> group_mates(const std::vector<std::string>& names, const std::vector<std::pair<Vec3, Vec3>>& bones,
                              const MirrorPlane& plane, double tolerance);
 
-// Each vertex of V whose mirror image across `plane` is a vertex (within 1e-5 of V's diagonal) gets the mean of its
+// Each vertex of V whose mirror image across `plane` is a vertex (within 1e-5 of the diagonal of the soup V, T:
+// soup_bounding_box) gets the mean of its
 // weights and its image's, each of the image's groups taken to its mate (group_mates). The mean keeps the four
 // largest, drops those under 0.025 of their sum and sums to 1, as the heat's weights do. A vertex without an image
 // keeps its weights.
 // @return false, with `weights` unchanged, where a group that some vertex uses has no mate
-bool mirror_weights(const Points& V, const MirrorPlane& plane, const std::vector<int>& mates, VertexWeights& weights);
+bool mirror_weights(const Points& V, const Triangles& T, const MirrorPlane& plane, const std::vector<int>& mates,
+                    VertexWeights& weights);
 
 }  // namespace graphcvt

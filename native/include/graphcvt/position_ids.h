@@ -13,12 +13,14 @@
 
 namespace graphcvt {
 
-// Vertices closer than this fraction of V's bounding-box diagonal have the same position; so, transitively, do
-// their neighbours within it.
+// Vertices closer than this fraction of the soup's bounding-box diagonal (soup_bounding_box: the box of the vertices
+// its triangles use) have the same position; so, transitively, do their neighbours within it.
 constexpr double weld_fraction = 1e-6;
 
-// One id per position: rows of V within weld_fraction of the diagonal of each other (transitively) share an id.
-// Ids are 0, 1, ..., numbered in the lexicographic order of each position's first vertex.
-std::vector<int> position_ids(const Points& V);
+// One id per position: rows of V within weld_fraction of the diagonal of the soup (V, T) of each other (transitively)
+// share an id. A vertex of no triangle is welded too, but does not size the box: a stray one far off would otherwise
+// weld a whole character into one point. Ids are 0, 1, ..., numbered in the lexicographic order of each position's
+// first vertex.
+std::vector<int> position_ids(const Points& V, const Triangles& T);
 
 }  // namespace graphcvt

@@ -74,3 +74,10 @@ def test_non_finite_vertices_are_named():
     bad[2, 1] = np.nan
     with pytest.raises(errors.FitError, match="mesh 'Bad' has vertices that are not finite"):
         soup.build_soup([soup.MeshPart("Bad", bad, TETRA_T, np.eye(4))])
+
+
+def test_the_face_vertices_leave_out_a_vertex_in_no_face():
+    V = np.vstack([TETRA_V, [[1e6, 1e6, 1e6]]])  # a loose vertex, as Blender meshes keep them
+    s = soup.build_soup([soup.MeshPart("a", V, TETRA_T, translate(0, 0, 0))])
+    assert len(s.V) == 5
+    np.testing.assert_array_equal(s.face_vertices(), TETRA_V)

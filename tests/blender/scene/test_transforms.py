@@ -88,3 +88,23 @@ def test_a_mirrored_character_fits_as_its_mirror_image(empty_scene, addon):
     error = max(np.abs(flip @ mirrored_ends[name][k] - ends[name][k]).max() for name in ends for k in (0, 1))
     assert error < 1e-6 * diagonal, error / diagonal
     same_weights(weights, mirrored_weights, 2e-3)
+
+
+def with_a_loose_vertex(armature, meshes):
+    """A vertex in no face, a thousand times the character's size off, added to its first mesh (Blender meshes keep
+    such vertices)."""
+    mesh = meshes[0].data
+    mesh.vertices.add(1)
+    mesh.vertices[-1].co = (1e4, 1e4, 1e4)
+    mesh.update()
+
+
+def test_a_loose_vertex_far_off_changes_nothing(empty_scene, addon):
+    # Before, the meshes' size came from every vertex: Auto placed the armature on a box a thousand times too big,
+    # and the engine welded vertices a thousandth of the character apart.
+    ends, weights, diagonal, _ = fitted(addon, as_it_is)
+    loose_ends, loose_weights, _, _ = fitted(addon, with_a_loose_vertex)
+    assert max(np.abs(loose_ends[name][k] - ends[name][k]).max() for name in ends for k in (0, 1)) < 1e-9 * diagonal
+    (matrix, groups), others = loose_weights[0], loose_weights[1:]
+    same_weights(weights, [(matrix[:-1], groups)] + others, 1e-9)
+    assert abs(matrix[-1].sum() - 1) < 2e-3  # the loose vertex wholly in its nearest bones, as Automatic Weights does

@@ -1,5 +1,6 @@
 #include "graphcvt/clipped_cells.h"
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +57,19 @@ std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, Cl
     throw std::invalid_argument(std::to_string(wanted.size()) + " cells wanted of " + std::to_string(P.rows()) +
                                 " points");
   if (P.rows() == 0) throw std::invalid_argument("no points to compute cells for");
+  // A cell's integrals are sums over tetrahedra from its point (section 4.3), whose volumes lose digits as the point
+  // goes off: two points 1e15 mesh sizes away got 0.376 and 0.383 of a volume of 0.72, at 1e20 negative masses.
+  const Vec3 centre = 0.5 * (domain.bbox_min + domain.bbox_max);
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    if (const double off = (P.row(i).transpose() - centre).cwiseAbs().maxCoeff();
+        P.row(i).allFinite() && !(off <= max_cell_reach * domain.bbox_diagonal())) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "point %lld lies %.3g mesh sizes from the mesh's centre, farther than the %.0g within which its "
+                    "cell is computed to precision",
+                    static_cast<long long>(i), off / domain.bbox_diagonal(), max_cell_reach);
+      throw std::invalid_argument(text);
+    }
   if (method == ClipMethod::fast && !domain.indexed)
     throw std::logic_error("the fast clipper needs a domain prepared with its tree (prepare_domain with_tree)");
   const VoronoiNeighbours voronoi = voronoi_neighbours(P);

@@ -29,6 +29,16 @@ struct Cancelled {};
 struct NonFiniteEnergy {};
 struct NonFiniteStep {};
 struct CollapsedStep {};
+struct EscapedStep {};
+
+// How far the paper's energy may carry a joint, in the normalised units (the mesh's box centred, diagonal 1): a
+// mesh size beyond the box or beyond the farthest joint of the start, whichever is farther, along each axis. A
+// segment's samples outside the mesh have empty cells and cost nothing, so a bone can stretch out of the mesh for
+// ever (a 24-triangle soup drew one to 20 mesh sizes and the fit took 80 s; Align First's exp scales overflowed to
+// segments 1e50 long, or to a NaN joint).
+double escape_reach(const Points& start) {
+  return std::max(0.5, start.rows() > 0 ? start.cwiseAbs().maxCoeff() : 0.0) + 1.0;
+}
 
 void check_options(const FitOptions& options, Eigen::Index joint_count) {
   auto require = [](bool ok, const std::string& message) {
@@ -74,7 +84,8 @@ struct Normalisation {
 class Objective {
  public:
   Objective(const Domain& domain, const JointParametrisation& joints, const Points& rest, const Segments& E,
-            const Samples& samples, const FitOptions& options, const Normalisation& units, int round, FitResult& result)
+            const Samples& samples, const FitOptions& options, const Normalisation& units, double reach, int round,
+            FitResult& result)
       : domain_(domain),
         joints_(joints),
         rest_(rest),
@@ -82,6 +93,7 @@ class Objective {
         samples_(samples),
         options_(options),
         units_(units),
+        reach_(reach),
         round_(round),
         result_(result) {}
 
@@ -93,21 +105,24 @@ class Objective {
     // bundled human shifted 0.7 of the diagonal along x did); such a step is refused as a non-finite one is.
     for (Eigen::Index e = 0; e < E_.rows(); ++e)
       if (X.row(E_(e, 0)) == X.row(E_(e, 1))) throw CollapsedStep{};
+    if (!X.allFinite()) throw NonFiniteStep{};  // Align First's exp scales can overflow
     const Energy energy = evaluate_energy(domain_, X, E_, samples_, options_.gamma, options_.method, options_.threads,
                                           options_.keep_rest_shape ? &rest_ : nullptr);
     ++result_.evaluations;
     grad = joints_.pull_back(theta, energy.gradient);
     if (!std::isfinite(energy.value) || !grad.allFinite()) throw NonFiniteEnergy{};
     last_gradient_norm_ = energy.gradient.norm();
-    if (energy.value < best_value_) {
+    if (energy.value < best_value_ && within_reach(X)) {
       best_value_ = energy.value;
       best_ = X;
     }
     return energy.value;
   }
 
-  // The line search ends on its accepted point, so the last evaluation's joint gradient is the iterate's.
-  void on_iteration(double fx, const Eigen::VectorXd&, const Eigen::VectorXd&) {
+  // The line search ends on its accepted point, so the last evaluation's joint gradient is the iterate's. A trial
+  // step may go beyond the reach, and the line search come back; an iterate beyond it ends the run.
+  void on_iteration(double fx, const Eigen::VectorXd& theta, const Eigen::VectorXd&) {
+    if (!within_reach(joints_.joints(theta))) throw EscapedStep{};
     ++result_.iterations;
     result_.energy_history.push_back(units_.energy_to_caller(fx));
     result_.gradient_norm_history.push_back(units_.gradient_to_caller(last_gradient_norm_));
@@ -118,6 +133,8 @@ class Objective {
   const Points& best() const { return best_; }
 
  private:
+  bool within_reach(const Points& X) const { return X.cwiseAbs().maxCoeff() <= reach_; }
+
   const Domain& domain_;
   const JointParametrisation& joints_;
   const Points& rest_;
@@ -125,6 +142,7 @@ class Objective {
   const Samples& samples_;
   const FitOptions& options_;
   const Normalisation& units_;
+  const double reach_;
   const int round_;
   FitResult& result_;
   double last_gradient_norm_ = 0;
@@ -134,9 +152,9 @@ class Objective {
 
 // One L-BFGS run with fixed samples (section 4); returns the best joints found.
 Points minimise(const Domain& domain, const JointParametrisation& joints, const Points& rest, const Segments& E,
-                const Samples& samples, const FitOptions& options, const Normalisation& units, double h, int round,
-                FitResult& result) {
-  Objective objective(domain, joints, rest, E, samples, options, units, round, result);
+                const Samples& samples, const FitOptions& options, const Normalisation& units, double h, double reach,
+                int round, FitResult& result, bool& escaped) {
+  Objective objective(domain, joints, rest, E, samples, options, units, reach, round, result);
   LBFGSpp::LBFGSParam<double> param;
   param.epsilon = options.gradient_tolerance * h;  // |grad F| <= 1e-7 (section 5), in the variables' units
   param.epsilon_rel = 0;
@@ -157,6 +175,8 @@ Points minimise(const Domain& domain, const JointParametrisation& joints, const 
     result.warnings.push_back("an L-BFGS trial step gave a non-finite energy; the best joints seen were kept");
   } catch (const CollapsedStep&) {
     result.warnings.push_back("an L-BFGS trial step collapsed a segment; the best joints seen were kept");
+  } catch (const EscapedStep&) {
+    escaped = true;  // the best joints seen are kept
   } catch (const std::invalid_argument&) {
     throw;
   } catch (const std::runtime_error&) {
@@ -168,18 +188,21 @@ Points minimise(const Domain& domain, const JointParametrisation& joints, const 
 }
 
 // Re-samples from the new joints and runs again until the sample counts settle, or come back to an earlier round's
-// (section 4.1; SampleCountRounds); `samples` ends as the last round's.
+// (section 4.1; SampleCountRounds); `samples` ends as the last round's. An iterate with a joint beyond `reach`
+// (escape_reach) ends the rounds at the best joints within it, and sets `escaped`.
 template <typename MakeParametrisation>
-Points fit_in_rounds(const Domain& domain, Points joints, const Points& rest, const Segments& E, double h,
+Points fit_in_rounds(const Domain& domain, Points joints, const Points& rest, const Segments& E, double h, double reach,
                      const FitOptions& options, const Normalisation& units, FitResult& result, Samples& samples,
-                     MakeParametrisation make_parametrisation) {
+                     bool& escaped, MakeParametrisation make_parametrisation) {
   SampleCountRounds counts_so_far;
   for (int round = 0; round < options.max_rounds && !result.cancelled; ++round) {
     samples = sample_graph(joints, E, h);
     if (counts_so_far.seen_before(samples_per_segment(samples, static_cast<int>(E.rows())))) break;
     ++result.rounds;
     const auto parametrisation = make_parametrisation(joints);
-    joints = minimise(domain, *parametrisation, rest, E, samples, options, units, h, result.rounds - 1, result);
+    joints = minimise(domain, *parametrisation, rest, E, samples, options, units, h, reach, result.rounds - 1, result,
+                      escaped);
+    if (escaped) break;
   }
   return joints;
 }
@@ -284,14 +307,21 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     };
     if (!free_joints.empty() && (options.move_joints || aligning))
       joints = centring_fit(domain, rest, E, h, options, is_fixed, observe, samples, result);
-  } else if (aligning) {
-    joints = fit_in_rounds(domain, joints, rest, E, h, options, units, result, samples,
+  }
+  const double reach = escape_reach(rest);
+  bool escaped = false;
+  if (options.model == FitModel::paper && aligning) {
+    joints = fit_in_rounds(domain, joints, rest, E, h, reach, options, units, result, samples, escaped,
                            [&](const Points& start) { return std::make_unique<AxisScaleTranslation>(start, h); });
     rest = joints;  // the template's shape, in its new place and proportions
   }
-  if (options.model == FitModel::paper && options.move_joints && !free_joints.empty() && !result.cancelled)
-    joints = fit_in_rounds(domain, joints, rest, E, h, options, units, result, samples,
+  if (options.model == FitModel::paper && options.move_joints && !free_joints.empty() && !result.cancelled && !escaped)
+    joints = fit_in_rounds(domain, joints, rest, E, h, reach, options, units, result, samples, escaped,
                            [&](const Points& start) { return std::make_unique<FreeJoints>(start, free_joints, h); });
+  if (escaped)
+    result.warnings.push_back(
+        "the paper's energy would draw a joint more than a mesh size out of the mesh (a segment's samples outside it "
+        "cost nothing); the fit stopped at the best joints before that (the centring model stays in the mesh)");
   if (result.cancelled) {
     result.joints = X;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -16,8 +16,11 @@ Samples sample_graph(const Points& X, const Segments& E, double h) {
   std::vector<int> valence(X.rows(), 0);
   for (Eigen::Index e = 0; e < E.rows(); ++e) ++valence[E(e, 0)], ++valence[E(e, 1)];
 
-  // The interval count of each segment; a bound on the total keeps a tiny h from exhausting memory.
-  constexpr double max_samples = 1e5;
+  // The interval count of each segment. A bound on the total keeps a tiny h from a fit that never ends: every
+  // evaluation builds the samples' Delaunay triangulation and clips each cell, and 55,000 samples (h 1e-5 of the
+  // diagonal on a two-bone rig) took the paper's fit 77 s before its first iteration. The finest h of the paper's
+  // Fig. 10, 0.01, gives the bundled human 402; the add-on's finest, 0.001, about 4,000.
+  constexpr double max_samples = 1e4;
   std::vector<int> intervals(E.rows());
   double total = 0;
   for (Eigen::Index e = 0; e < E.rows(); ++e) {

@@ -8,6 +8,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <numeric>
 #include <stdexcept>
@@ -143,6 +144,19 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
   if (labelling.empty()) throw std::invalid_argument("no segments to label vertices with");
   if (!(std::isfinite(options.source_weight) && options.source_weight > 0))
     throw std::invalid_argument("heat source weight must be finite and positive");
+  const auto [lo, hi] = soup_bounding_box(V, T);
+  const double diagonal = (hi - lo).norm();
+  // The sources go as 1/d^2, and the nearest points need |b - a|^2: a graph 1e160 mesh sizes off overflowed them
+  // and weighted nothing.
+  const double reach = (X.rowwise() - (0.5 * (lo + hi)).transpose()).cwiseAbs().maxCoeff();
+  if (diagonal > 0 && !(reach <= max_heat_reach * diagonal)) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "heat segmentation: the segments reach %.3g mesh sizes from the mesh's centre, farther than the "
+                  "%.0g its distances can measure",
+                  reach / diagonal, max_heat_reach);
+    throw std::invalid_argument(text);
+  }
   const WeldedSoup soup = weld_positions(V, T);
   const Points& P = soup.positions;
   const Triangles& F = soup.triangles;
@@ -201,8 +215,6 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
 
   // (L + A H) w_e = A H p_e: the cotangent Laplacian L (weights floored just above zero, so that every triangle
   // keeps its vertices joined and the system is positive definite), A the lumped areas, H_i = kappa n_i / d_i^2.
-  const auto [lo, hi] = soup_bounding_box(V, T);
-  const double diagonal = (hi - lo).norm();
   std::vector<double> source(n, 0.0);
   for (int i = 0; i < n; ++i) {
     const double d = std::max(seen[i].distance, 1e-6 * diagonal);

@@ -200,6 +200,32 @@ TEST(cells, single_point_cell_is_the_whole_domain) {
   EXPECT_NEAR(cells[0].mass, 3.0, 1e-12);
 }
 
+TEST(cells, two_points_far_off_split_the_volume_to_precision_and_farther_ones_are_refused) {
+  // Two points at +-d along x, each the other's image: each cell is half of the L solid's volume (3), by every
+  // method. At d = 1e15 the tetrahedra from the points lost their digits (masses 0.376 and 0.383 of a box's 0.72),
+  // at 1e20 the masses went negative: such points are refused, naming the point.
+  const Mesh mesh = l_solid();
+  const Domain domain = prepare_domain(mesh.V, mesh.T, true);
+  const Vec3 centre = 0.5 * (domain.bbox_min + domain.bbox_max);
+  for (const double d : {1e3, 1e5}) {
+    Points P(2, 3);
+    P << (centre - Vec3(d, 0, 0)).transpose(), (centre + Vec3(d, 0, 0)).transpose();
+    for (const ClipMethod method : {ClipMethod::fast, ClipMethod::reference}) {
+      const std::vector<CellMoments> cells = clipped_cells(domain, P, method);
+      EXPECT_NEAR(cells[0].mass + cells[1].mass, 3.0, 1e-6) << d;
+      EXPECT_TRUE(std::isfinite(cells[0].energy) && std::isfinite(cells[1].energy)) << d;
+    }
+  }
+  Points far(2, 3);
+  far << (centre - Vec3(1e15, 0, 0)).transpose(), (centre + Vec3(1e15, 0, 0)).transpose();
+  try {
+    clipped_cells(domain, far, ClipMethod::fast);
+    ADD_FAILURE() << "points 1e15 off were taken";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("point 0 lies"), std::string::npos) << error.what();
+  }
+}
+
 TEST(cells, results_identical_for_one_and_two_threads) {
   const Mesh mesh = torus(1.0, 0.35, 24, 12);
   const Domain domain = prepare_domain(mesh.V, mesh.T, true);

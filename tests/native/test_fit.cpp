@@ -97,6 +97,36 @@ TEST(fit, alignment_places_and_stretches_the_whole_graph) {
   EXPECT_NEAR(fit.joints(0, 1), fit.joints(2, 1), 1e-12);                            // still straight
 }
 
+TEST(fit, the_papers_energy_stops_before_it_draws_a_joint_out_of_the_mesh) {
+  // A fuzz case: two boxes and two bones, one of them alone. Its samples outside the mesh have empty cells and cost
+  // nothing, so with Align First the paper's energy stretched it to 20 mesh sizes in 450 iterations (80 s).
+  Points V(16, 3);
+  V << -0.0182, -1.1348, -0.3111, 0.5374, -1.1342, -0.3152, -0.0108, 0.4601, -0.3243, 0.5349, 0.4534, -0.3287,  //
+      -0.0094, -1.1332, -0.2009, 0.5308, -1.1331, -0.2119, -0.0091, 0.4682, -0.1982, 0.5438, 0.4533, -0.1817,   //
+      -1.7023, -1.9217, -0.6997, 0.3639, -1.9401, -0.7205, -1.6987, 0.3651, -0.7114, 0.358, 0.347, -0.71,       //
+      -1.7104, -1.9262, 1.1076, 0.3662, -1.9293, 1.1187, -1.7037, 0.3504, 1.1229, 0.3795, 0.3605, 1.1095;
+  const Triangles one = box(Vec3::Zero(), Vec3::Ones()).T;  // a box's 12 triangles, corner i at bits (x, y, z) of i
+  Triangles T(24, 3);
+  T << one, one.array() + 8;
+  Points X(4, 3);
+  X << -0.313, 0.0681, 0.7945, -0.3605, -1.6554, -0.1659, 0.3105, -0.9001, -0.4139, -0.951, 0.1413, 1.0556;
+  Segments E(2, 2);
+  E << 0, 1, 2, 3;
+  FitOptions options;
+  options.model = FitModel::paper;
+  options.align = true;
+  options.mirror = false;
+  const FitResult fit = fit_graph(V, T, X, E, options);
+  const Vec3 lo = V.colwise().minCoeff(), hi = V.colwise().maxCoeff();
+  const double diagonal = (hi - lo).norm();
+  for (Eigen::Index j = 0; j < fit.joints.rows(); ++j)
+    EXPECT_LE((fit.joints.row(j).transpose() - fit.joints.row(j).transpose().cwiseMax(lo).cwiseMin(hi)).norm(),
+              diagonal)
+        << j;
+  EXPECT_LT(fit.iterations, 50);
+  EXPECT_NE(std::string(fit.warnings.back()).find("out of the mesh"), std::string::npos) << fit.warnings.back();
+}
+
 TEST(fit, fixed_joints_do_not_move) {
   const Mesh mesh = l_solid();
   Points X(3, 3);

@@ -53,11 +53,13 @@ TEST(sampling, short_segment_between_branches_gets_its_midpoint) {
     if (s.edge[k] == 1) EXPECT_DOUBLE_EQ(s.lambda[k], 0.5);
 }
 
-TEST(sampling, tiny_h_is_refused_rather_than_exhausting_memory) {
+TEST(sampling, tiny_h_is_refused_rather_than_a_fit_that_never_ends) {
   Points X(2, 3);
   X << 0, 0, 0, 1, 0, 0;
   Segments E(1, 2);
   E << 0, 1;
+  EXPECT_EQ(sample_graph(X, E, 1.0 / 9999).size(), 10000u);  // the most
+  EXPECT_THROW(sample_graph(X, E, 1.0 / 10001), std::invalid_argument);
   EXPECT_THROW(sample_graph(X, E, 1e-9), std::invalid_argument);
   EXPECT_THROW(sample_graph(X, E, 0), std::invalid_argument);
   EXPECT_THROW(sample_graph(X, E, std::nan("")), std::invalid_argument);

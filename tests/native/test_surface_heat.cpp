@@ -135,11 +135,22 @@ TEST(surface_heat, one_and_two_threads_give_the_same_bits) {
 // zero with Eigen's absolute 1e-12 had skipped, leaving every vertex with no weight.
 TEST(surface_heat, bones_far_from_the_mesh_still_weight_every_vertex) {
   const Bar bar;
-  const Points X = bar.X.rowwise() + Eigen::RowVector3d(1e7, 0, 0);
-  const VertexWeights weights = heat_weights(bar.mesh.V, bar.mesh.T, X, bar.E);
-  for (Eigen::Index i = 0; i < bar.mesh.V.rows(); ++i) {
-    EXPECT_EQ(weights.segment(i, 0), 0) << "vertex " << i;  // the nearer segment
-    EXPECT_NEAR(weights.weight.row(i).sum(), 1.0, 1e-12) << "vertex " << i;
+  for (const double off : {1e7, 1e11}) {
+    const Points X = bar.X.rowwise() + Eigen::RowVector3d(off, 0, 0);
+    const VertexWeights weights = heat_weights(bar.mesh.V, bar.mesh.T, X, bar.E);
+    for (Eigen::Index i = 0; i < bar.mesh.V.rows(); ++i) {
+      EXPECT_EQ(weights.segment(i, 0), 0) << "vertex " << i << " off " << off;  // the nearer segment
+      EXPECT_NEAR(weights.weight.row(i).sum(), 1.0, 1e-12) << "vertex " << i << " off " << off;
+    }
+  }
+  // Farther, 1/d^2 and |b - a|^2 over- and underflow: at 1e160 mesh sizes a fuzz run got labels -1, or a crash.
+  try {
+    heat_weights(bar.mesh.V, bar.mesh.T, bar.X * 1e160, bar.E);
+    ADD_FAILURE() << "a graph 1e160 mesh sizes off was weighted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("mesh sizes from the mesh's centre, farther than the 1e+12"),
+              std::string::npos)
+        << error.what();
   }
 }
 

@@ -27,9 +27,14 @@ struct CellCuts {
   Points axes;
 };
 
+// How far from the domain's bbox centre a point may lie, in its bbox diagonals: the integrals over tetrahedra from a
+// point farther off lose their digits.
+constexpr double max_cell_reach = 1e6;
+
 // @param[in] cuts     empty (the default), or one reach (and axis) per point of P
 // @param[in] wanted   empty (the default): every cell; else one flag per point of P, and only the flagged points'
 //                     cells are clipped (the others come back empty; the Voronoi diagram is still all of P's)
+// @throws std::invalid_argument for a non-finite point, or one beyond max_cell_reach
 std::vector<CellMoments> clipped_cells(const Domain& domain, const Points& P, ClipMethod method, int threads = 0,
                                        const CellCuts& cuts = {}, const std::vector<bool>& wanted = {});
 

@@ -25,7 +25,12 @@ struct VertexWeights {
   Eigen::Matrix<double, Eigen::Dynamic, weights_per_vertex, Eigen::RowMajor> weight;
 };
 
+// How far from the mesh's centre the segments may reach, in mesh sizes (its bbox diagonal): farther, the squared
+// distances the heat divides by overflow.
+constexpr double max_heat_reach = 1e12;
+
 // heat_labels' weights (below), and the labels are their first column.
+// @throws std::invalid_argument for a bad soup or graph, or segments beyond max_heat_reach
 VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X, const Segments& E,
                            const HeatOptions& options = {});
 

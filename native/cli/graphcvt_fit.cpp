@@ -3,6 +3,8 @@
 //              [--segmentation automatic|heat|cells] [--threads N] [--max-iterations N] [--no-links] [--no-mirror]
 // Fits the skeleton's bones into the mesh (--weights-only: keeps them, only the vertex groups are made) and writes
 // the result document (docs/formats.md). Any failure: one line on stderr and a non-zero exit code.
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -34,15 +36,17 @@ struct Arguments {
   graphcvt::SkeletonOptions skeleton_options;
 };
 
+// All of `text` as a finite number: '' (which stod's count of characters used let through as 0), ' 1' and '2x' are
+// not numbers, nor are nan and inf; 1e999 is one, but beyond a double.
 double parse_number(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(value)) throw UsageError(flag + " needs a number, got '" + text + "'");
+  const std::string not_a_number = flag + " needs a number, got '" + text + "'";
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) throw UsageError(not_a_number);
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || std::isnan(value)) throw UsageError(not_a_number);
+  if (std::isinf(value))
+    throw UsageError(errno == ERANGE ? flag + " is out of range, got '" + text + "'" : not_a_number);
   return value;
 }
 
@@ -53,6 +57,16 @@ int parse_count(const std::string& flag, const std::string& text, int least) {
     throw UsageError(flag + " needs a whole number from " + std::to_string(least) + " to " +
                      std::to_string(std::numeric_limits<int>::max()) + ", got '" + text + "'");
   return static_cast<int>(value);
+}
+
+// One of the names the library knows (--model, --method, --segmentation); an unknown one is a usage error.
+template <typename FromName>
+auto parse_name(const std::string& text, FromName from_name) {
+  try {
+    return from_name(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
 }
 
 Arguments parse_arguments(int argc, char** argv) {
@@ -70,7 +84,7 @@ Arguments parse_arguments(int argc, char** argv) {
     } else if (flag == "-o" || flag == "--output")
       args.output = value();
     else if (flag == "--model")
-      args.options.model = graphcvt::fit_model_from_name(value());
+      args.options.model = parse_name(value(), graphcvt::fit_model_from_name);
     else if (flag == "--cell-reach")
       args.options.cell_reach = parse_number(flag, value());
     else if (flag == "--pose-weight")
@@ -87,9 +101,9 @@ Arguments parse_arguments(int argc, char** argv) {
     } else if (flag == "--h-fraction")
       args.options.h_fraction = parse_number(flag, value());
     else if (flag == "--method")
-      args.options.method = graphcvt::clip_method_from_name(value());
+      args.options.method = parse_name(value(), graphcvt::clip_method_from_name);
     else if (flag == "--segmentation")
-      args.options.segmentation = graphcvt::segmentation_from_name(value());
+      args.options.segmentation = parse_name(value(), graphcvt::segmentation_from_name);
     else if (flag == "--threads")
       args.options.threads = parse_count(flag, value(), 0);
     else if (flag == "--max-iterations")
@@ -131,7 +145,7 @@ int main(int argc, char** argv) {
               << " samples, " << result.fit.iterations << " iterations in " << result.fit.seconds << " s\n";
     return 0;
   } catch (const UsageError& e) {
-    std::cerr << "graphcvt-fit: error: " << e.what() << '\n' << usage;
+    std::cerr << "graphcvt-fit: error: " << e.what() << " (see --help)\n";  // one line, as every error
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "graphcvt-fit: error: " << e.what() << '\n';

@@ -33,11 +33,20 @@ namespace {
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
 
-// A thread count as Python gives it: one beyond C++'s int (threads=2**40) asks for all there are, as any count over
-// the machine's does (thread_count.h), and is not a TypeError listing the signatures.
+// A thread count as Python gives it, read alike by every function: one beyond C++'s int (threads=2**40) asks for
+// all there are, as any count over the machine's does (thread_count.h), and is not a TypeError listing the
+// signatures; a negative one is refused (energy, cells and segment_labels took -1 as all cores, fit refused it).
 int thread_request(std::int64_t threads) {
-  return static_cast<int>(
-      std::clamp<std::int64_t>(threads, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+  if (threads < 0) throw std::invalid_argument("threads must be 0 (all cores) or positive");
+  return static_cast<int>(std::min<std::int64_t>(threads, std::numeric_limits<int>::max()));
+}
+
+// A bone's name, or its parent's: a str, not whatever str() makes of None or 0 ('None', '0').
+std::string bone_name(const py::handle& value, const std::string& what) {
+  if (!py::isinstance<py::str>(value))
+    throw std::invalid_argument(what + " must be a str, not " +
+                                std::string(py::str(value.get_type().attr("__name__"))));
+  return value.cast<std::string>();
 }
 
 Points to_points(const DoubleArray& a, const char* name) {
@@ -99,7 +108,9 @@ struct ProgressBridge {
       py::gil_scoped_acquire gil;
       try {
         const py::object answer = (*callback)(round, iteration, energy);
-        return answer.is_none() || py::cast<bool>(answer);  // a callback that returns nothing only watches
+        // Python's truth of the answer, in both models: None (a callback that returns nothing only watches) or a true
+        // value goes on. py::cast<bool> took only True and False, and raised on 'no' or [1] in the centring model.
+        return answer.is_none() || static_cast<bool>(py::bool_(answer));
       } catch (py::error_already_set& e) {
         error = std::move(e);
         return false;
@@ -174,11 +185,12 @@ std::vector<Bone> to_bones(const py::list& list) {
     for (const char* key : {"name", "head", "tail"})
       if (!d.contains(key)) throw std::invalid_argument(where + " has no '" + key + "'");
     Bone bone;
-    bone.name = py::str(d["name"]);
+    bone.name = bone_name(d["name"], where + " name");
     const std::string named = where + " ('" + bone.name + "')";
-    if (d.contains("parent") && !d["parent"].is_none()) bone.parent = py::str(d["parent"]);
+    if (d.contains("parent") && !d["parent"].is_none()) bone.parent = bone_name(d["parent"], named + " parent");
     bone.head = to_vec3(d["head"], named + " head");
-    bone.tail = to_vec3(d["tail"], named + " tail");
+    // A None tail, as a null tail in the skeleton JSON (docs/formats.md): a zero-length bone, which is not fitted.
+    bone.tail = d["tail"].is_none() ? bone.head : to_vec3(d["tail"], named + " tail");
     if (d.contains("connected")) bone.connected = py::bool_(d["connected"]);
     if (d.contains("deform")) bone.deform = py::bool_(d["deform"]);
     if (d.contains("fit")) bone.fit = py::bool_(d["fit"]);
@@ -221,13 +233,14 @@ PYBIND11_MODULE(graphcvt, m) {
         const Points vertices = to_points(V, "V"), joints = to_points(X, "X");
         const Triangles triangles = to_indices<Triangles>(T, "T");
         const Segments segments = to_indices<Segments>(E, "E");
+        const int thread_count = thread_request(threads);
         validate_soup(vertices, triangles);
         validate_graph(joints, segments);
         std::vector<int> labels;
         if (segmentation_from_name(segmentation) == Segmentation::heat) {
           HeatOptions options;
           options.source_weight = source_weight;
-          options.threads = thread_request(threads);
+          options.threads = thread_count;
           py::gil_scoped_release release;
           labels = heat_labels(vertices, triangles, joints, segments, options);
         } else {

@@ -131,9 +131,17 @@ std::vector<Bone> parse_skeleton_json(const std::string& text, const std::string
 std::vector<Bone> read_skeleton_json(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) throw std::runtime_error("skeleton '" + path + "': file does not exist");
+  // An ifstream opens a directory and then throws from inside the read, naming neither the file nor the problem.
+  if (std::filesystem::is_directory(path, error))
+    throw std::runtime_error("skeleton '" + path + "': is a directory, not a file");
   std::ifstream in(path);
   if (!in) throw std::runtime_error("skeleton '" + path + "': file cannot be read");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  try {  // libstdc++'s filebuf throws on a failed read (a directory made it "basic_filebuf::underflow error ...")
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::exception& e) {
+    throw std::runtime_error("skeleton '" + path + "': file cannot be read (" + e.what() + ")");
+  }
   if (in.bad()) throw std::runtime_error("skeleton '" + path + "': file cannot be read");
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw std::runtime_error("skeleton '" + path + "': file is empty");

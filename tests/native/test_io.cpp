@@ -268,6 +268,14 @@ TEST(skeleton_json, missing_file) {
   EXPECT_THAT([&] { read_skeleton_json(path); }, throws_error_with("skeleton '" + path + "': file does not exist"));
 }
 
+TEST(skeleton_json, directory_is_named) {
+  // The stream opened the directory and threw from inside the read: "basic_filebuf::underflow error reading the
+  // file: Is a directory", naming neither the file nor the problem.
+  const std::string path = fs::temp_directory_path().string();
+  EXPECT_THAT([&] { read_skeleton_json(path); },
+              throws_error_with("skeleton '" + path + "': is a directory, not a file"));
+}
+
 TEST_F(FilesTest, skeleton_file_round_trip) {
   const std::vector<Bone> bones = read_skeleton_json(write("two.json", two_joints().dump()));
   EXPECT_EQ(bones.size(), 2u);

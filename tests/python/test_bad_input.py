@@ -76,6 +76,17 @@ CASES = {
     "no_bone_to_fit": "expect(ValueError, 'no bone to fit', lambda: graphcvt.fit_bones(V, T, [bone('a', deform=False)]))",
     "bone_without_head": "expect(ValueError, \"bone 0 has no 'head'\", lambda: graphcvt.fit_bones(V, T, [dict(name='a', tail=[1, 0, 0])]))",
     "bone_bad_head": "expect(ValueError, 'head must be 3 numbers', lambda: graphcvt.fit_bones(V, T, [bone('a', head=(0, 0))]))",
+    # Every function takes threads alike: fit and fit_bones refused -1, energy, cells and segment_labels ran with it.
+    "negative_threads_everywhere": textwrap.dedent("""
+        P = np.array([[0.0, 0, 0], [0.5, 0, 0]])
+        for f in (lambda: graphcvt.fit(V, T, X, E, threads=-1), lambda: graphcvt.fit_bones(V, T, [bone('a')], threads=-1),
+                  lambda: graphcvt.energy(V, T, X, E, np.array([0]), np.array([0.5]), threads=-1),
+                  lambda: graphcvt.cells(V, T, P, threads=-5), lambda: graphcvt.segment_labels(V, T, X, E, threads=-1),
+                  lambda: graphcvt.segment_labels(V, T, X, E, segmentation='cells', h=0.1, threads=-1)):
+            expect(ValueError, 'threads must be 0 (all cores) or positive', f)"""),
+    # str() turned a name None into 'None' and a parent 0 into '0'.
+    "bone_name_none": "expect(ValueError, 'bone 0 name must be a str, not NoneType', lambda: graphcvt.fit_bones(V, T, [bone(None)]))",
+    "bone_parent_int": "expect(ValueError, \"bone 1 ('b') parent must be a str, not int\", lambda: graphcvt.fit_bones(V, T, [bone('a'), bone('b', parent=0)]))",
 }
 
 

@@ -117,16 +117,36 @@ def test_mesh_without_volume(cli, character, tmp_path):
     one_line_error(run(cli, plane, character[1]), "no volume")
 
 
-def test_bad_option_values(cli, character):
-    one_line_error(run(cli, character[0], character[1], "--gamma", "abc"), "--gamma needs a number")
-    one_line_error(run(cli, character[0], character[1], "--cell-reach", "-1"), "cell_reach must be finite and non-negative")
-    one_line_error(run(cli, character[0], character[1], "--method", "slow"), "unknown clipping method")
-    one_line_error(run(cli, character[0], character[1], "--segmentation", "voronoi"), "unknown segmentation")
-    one_line_error(run(cli, character[0]), "expected MESH and SKELETON.json")
-    one_line_error(run(cli, *character, "--threads", "99999999999"), "--threads needs a whole number from 0 to")
-    one_line_error(run(cli, *character, "--max-iterations", "2.5"), "--max-iterations needs a whole number from 1")
-    one_line_error(run(cli, *character, "--h", "0"), "--h must be positive")
+def usage_error(r, text):
+    """A usage error: exit 2 and one line on stderr, the usage itself left to --help."""
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr.count("\n") == 1 and r.stderr.startswith("graphcvt-fit: error:"), r.stderr
+    assert text in r.stderr and r.stderr.rstrip().endswith("(see --help)"), r.stderr
+
+
+def test_bad_option_values_are_one_line_usage_errors(cli, character):
+    mesh, skeleton = character
+    usage_error(run(cli, mesh, skeleton, "--gamma", "abc"), "--gamma needs a number, got 'abc'")
+    for flag in ("--gamma", "--h", "--h-fraction", "--pose-weight", "--cell-reach", "--threads", "--max-iterations"):
+        usage_error(run(cli, mesh, skeleton, flag, ""), f"{flag} needs a number, got ''")  # '' was read as 0
+        usage_error(run(cli, mesh, skeleton, flag, "2x"), f"{flag} needs a number, got '2x'")
+    usage_error(run(cli, mesh, skeleton, "--gamma", "1e999"), "--gamma is out of range, got '1e999'")
+    usage_error(run(cli, mesh, skeleton, "--gamma", "nan"), "--gamma needs a number, got 'nan'")
+    one_line_error(run(cli, mesh, skeleton, "--cell-reach", "-1"), "cell_reach must be finite and non-negative")
+    usage_error(run(cli, mesh, skeleton, "--h", "0"), "--h must be positive")
+    usage_error(run(cli, mesh, skeleton, "--method", "slow"), "unknown clipping method")
+    usage_error(run(cli, mesh, skeleton, "--model", "exact"), "unknown fit model 'exact'")
+    usage_error(run(cli, mesh, skeleton, "--segmentation", "voronoi"), "unknown segmentation")
+    usage_error(run(cli, mesh), "expected MESH and SKELETON.json")
+    usage_error(run(cli, mesh, skeleton, "--frobnicate"), "unknown option --frobnicate")
+    usage_error(run(cli, *character, "--threads", "99999999999"), "--threads needs a whole number from 0 to")
+    usage_error(run(cli, *character, "--max-iterations", "2.5"), "--max-iterations needs a whole number from 1")
     one_line_error(run(cli, *character, "--h", "1e-9"), "sampling interval h = 1e-09 is too small")  # the mesh's units
+
+
+def test_help_prints_the_usage(cli):
+    r = run(cli, "--help")
+    assert r.returncode == 0 and r.stdout.startswith("usage: graphcvt-fit MESH SKELETON.json") and "--h-fraction F" in r.stdout
 
 
 def test_bad_files_are_named_with_what_is_wrong(cli, character, tmp_path):
@@ -139,3 +159,9 @@ def test_bad_files_are_named_with_what_is_wrong(cli, character, tmp_path):
     before_first = tmp_path / "relative.obj"  # OBJ's relative index -7 with three vertices: before the first
     before_first.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -7\n")
     one_line_error(run(cli, before_first, character[1]), "refers to vertex -4 (0-based)")
+
+
+def test_a_directory_as_the_skeleton_is_named(cli, character, tmp_path):
+    r = run(cli, character[0], tmp_path)
+    one_line_error(r, f"skeleton '{tmp_path}': is a directory, not a file")
+    assert r.returncode == 1

@@ -118,6 +118,36 @@ def test_progress_can_cancel_and_its_errors_propagate(slab, chain):
         graphcvt.fit(V, T, X, E, progress=broken)
 
 
+def test_progress_answers_are_read_as_python_conditions_by_either_model(slab):
+    """None or any true answer goes on, any false one cancels, alike in both models: 'no' and [1] stopped the paper
+    model after 3 iterations uncancelled, and the centring model raised "Unable to cast Python instance"."""
+    V, T = slab
+    bones = two_bone_arm()[:2]
+    for model in ("paper", "centring"):
+        full = graphcvt.fit_bones(V, T, bones, model=model, threads=1)
+        for answer in (None, True, 1, 0.5, "no", [1]):
+            r = graphcvt.fit_bones(V, T, bones, model=model, threads=1, progress=lambda rnd, it, f: answer)
+            assert not r["cancelled"] and r["iterations"] == full["iterations"] > 3, (model, answer)
+        for answer in (False, 0, 0.0, "", []):
+            calls = []
+            r = graphcvt.fit_bones(V, T, bones, model=model, threads=1,
+                                   progress=lambda rnd, it, f: calls.append(it) or answer)
+            assert r["cancelled"] and len(calls) == 1, (model, answer)
+            assert r["bones"]["upper"][1].tolist() == bones[0]["tail"], (model, answer)  # the bones as they came
+
+
+def test_a_null_tail_is_a_zero_length_bone_as_in_the_skeleton_json(slab):
+    """tail=None, as a null tail in graphcvt-fit's JSON (docs/formats.md): a zero-length bone, not fitted, that
+    follows its fitted parent."""
+    V, T = slab
+    bones = two_bone_arm()
+    bones[2].update(tail=None, deform=True)  # a deforming bone, left out of the fit for its zero length alone
+    r = graphcvt.fit_bones(V, T, bones, threads=1)
+    head, tail = r["bones"]["ik_target"]
+    np.testing.assert_array_equal(head, tail)
+    assert "ik_target" not in r["bone_names"] and np.isfinite(head).all()
+
+
 def two_bone_arm():
     return [
         dict(name="upper", parent=None, head=[-0.8, 0.1, 0.0], tail=[0.0, -0.1, 0.0], connected=False, deform=True),

@@ -141,10 +141,22 @@ def jobs(scene, arguments):
     return [(armature, meshes)]
 
 
+def opened_report(path):
+    """The report file, opened before the .blend is saved: a report that cannot be written leaves nothing saved."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        return path.open("w")
+    except OSError as error:
+        raise RuntimeError(f"--report {path}: {error.strerror}") from None
+
+
 def main(argv):
     import bpy
 
     arguments = parse_arguments(argv)
+    for flag, path in (("--output", arguments.output), ("--report", arguments.report)):
+        if path is not None and path.is_dir():  # Blender would move the directory aside and save under its name
+            raise ArgumentError(f"{flag} {path} is a directory: name a file")
     package = load_package()
     pipeline = import_module(".blender.pipeline", package.__name__)
     options_module = import_module(".core.options", package.__name__)
@@ -166,16 +178,27 @@ def main(argv):
             raise RuntimeError(f"armature '{armature.name}': {pipeline.describe_error(error)}") from error
         print(f"batch.py: {armature.name}: {line}")
         entries.append(entry)
-    if arguments.output is not None:
-        arguments.output.parent.mkdir(parents=True, exist_ok=True)
-        bpy.ops.wm.save_as_mainfile(filepath=str(arguments.output.resolve()), check_existing=False)
-    if arguments.report is not None:
-        arguments.report.parent.mkdir(parents=True, exist_ok=True)
-        report = {"file": source, "blender": bpy.app.version_string,
-                  "addon_version": ".".join(map(str, package.bl_info["version"])),
-                  "options": asdict(options), "output": str(arguments.output) if arguments.output else None,
-                  "armatures": entries}
-        arguments.report.write_text(json.dumps(report, indent=2) + "\n")
+    report = None if arguments.report is None else opened_report(arguments.report)
+    try:
+        if arguments.output is not None:
+            try:
+                arguments.output.parent.mkdir(parents=True, exist_ok=True)
+            except OSError as error:
+                raise RuntimeError(f"--output {arguments.output}: {error.strerror}") from None
+            bpy.ops.wm.save_as_mainfile(filepath=str(arguments.output.resolve()), check_existing=False)
+        if report is not None:
+            report.write(json.dumps({"file": source, "blender": bpy.app.version_string,
+                                     "addon_version": ".".join(map(str, package.bl_info["version"])),
+                                     "options": asdict(options),
+                                     "output": str(arguments.output) if arguments.output else None,
+                                     "armatures": entries}, indent=2) + "\n")
+    except BaseException:
+        if report is not None:
+            report.close()
+            arguments.report.unlink(missing_ok=True)  # no report of a run that failed
+        raise
+    if report is not None:
+        report.close()
 
 
 def run():

@@ -51,7 +51,10 @@ def prepare(context, armature, meshes, options):
     soup = build_soup(read_meshes(context, armature, meshes))
     engine.load()
     notes += bones.left_out_notes(options.bones, options.move_bones)
-    fitted = [bone[end] for bone in engine_bones if bone["fit"] and bone["deform"] for end in ("head", "tail")]
+    # Auto measures the rig by the bones Deform Bones would fit, whichever are chosen: sized by one selected bone
+    # alone, its placement had scaled the whole rig fourfold (the Chick).
+    rig = [bone[end] for bone in bones.engine_bones("DEFORM") if bone["fit"] and bone["deform"]
+           for end in ("head", "tail")]
 
     def placed_bones(placement):
         return [dict(bone, head=placement.placed(bone["head"]), tail=placement.placed(bone["tail"]))
@@ -63,7 +66,7 @@ def prepare(context, armature, meshes, options):
         except ValueError:
             return False  # the fit itself names what is wrong with these bones or meshes
 
-    placement = first_placement(options.align if options.move_bones else "OFF", fitted, soup.face_vertices(),
+    placement = first_placement(options.align if options.move_bones else "OFF", rig, soup.face_vertices(),
                                 faces_across)
     engine_bones = placed_bones(placement)
     notes += [placement.note] if placement.note else []

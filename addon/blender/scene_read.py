@@ -38,6 +38,12 @@ def check_editable(armature, meshes):
         raise FitError(f"armature '{armature.name}' is linked from a library and cannot be edited")
     if not armature.visible_get():
         raise FitError(f"armature '{armature.name}' is hidden: its bones can only be edited when it is visible")
+    for obj in [armature, *meshes]:
+        # The fit writes in object mode. ModeGuard leaves the active object's mode; another object still in edit
+        # mode (several can be) would refuse its vertex groups after the bones were written, and the put-back too.
+        if obj.mode != 'OBJECT':
+            raise FitError(f"'{obj.name}' is in {obj.mode.replace('_', ' ').title()} Mode: switch it to Object Mode "
+                           "first")
     for obj in meshes:
         if obj.type != 'MESH':
             raise FitError(f"'{obj.name}' is not a mesh")

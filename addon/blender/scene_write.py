@@ -7,12 +7,30 @@ import numpy as np
 from .modes import editing
 
 
+def bone_children(armature):
+    """The objects parented to one of the armature's bones (a prop in a hand, a mesh that follows one bone)."""
+    return [obj for obj in armature.children if obj.parent_type == 'BONE']
+
+
+def keep_in_world(context, worlds):
+    """Put each object back where it was in the world ([(obj, matrix_world)]) by its parent inverse, its own
+    transform kept: a bone's child follows the bone's rest pose, and the fit moves bones into meshes that stay."""
+    context.view_layer.update()
+    for obj, world in worlds:
+        basis = obj.matrix_basis.copy()
+        obj.matrix_parent_inverse = obj.matrix_parent_inverse @ basis @ obj.matrix_world.inverted() @ world @ \
+            basis.inverted()
+
+
 def write_rest_pose(context, armature, names, heads, tails, record=None):
     """Set each edit bone's head and tail (armature space) and turn its roll so that its Z axis stays as close
     as possible to the old one. Names, parents, connection flags, constraints, custom properties, collections
     and Rigify settings are not touched.
 
+    Objects parented to a bone stay where they are in the world.
+
     @param record called with [(name, head, tail, roll)] of the bones as they were, before any is changed"""
+    worlds = [(obj, obj.matrix_world.copy()) for obj in bone_children(armature)]
     with editing(context, armature) as edit_bones:
         bones = [edit_bones[name] for name in names]
         if record is not None:
@@ -25,6 +43,7 @@ def write_rest_pose(context, armature, names, heads, tails, record=None):
             bone.tail = [float(c) for c in tail]
         for bone, z_axis in zip(bones, z_axes):
             bone.align_roll(z_axis)
+    keep_in_world(context, worlds)
 
 
 def write_vertex_groups(obj, members, keep_other_groups):

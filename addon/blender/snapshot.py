@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """What a fit may change, recorded before it writes, so that a failure while writing leaves the scene as it was:
-bones (head, tail, roll), vertex groups and their weights, modifiers, parents."""
+bones (head, tail, roll), vertex groups and their weights, modifiers, parents, and the parent inverse of the
+objects parented to a bone (scene_write.keep_in_world)."""
 
 from collections import defaultdict
 
 from .modes import editing
+from .scene_write import bone_children
 
 
 class MeshState:
@@ -44,12 +46,15 @@ class Snapshot:
     def __init__(self, armature, meshes):
         self.armature = armature
         self.meshes = [MeshState(obj) for obj in meshes]
+        self.bone_children = [(obj, obj.matrix_parent_inverse.copy()) for obj in bone_children(armature)]
         self.bones = None  # filled by scene_write.write_rest_pose(record=...) inside its edit session
 
     def record_bones(self, bones):
         self.bones = bones
 
     def restore(self, context):
+        for obj, parent_inverse in self.bone_children:
+            obj.matrix_parent_inverse = parent_inverse
         for state in self.meshes:
             state.restore()
         if self.bones is not None:

@@ -6,8 +6,19 @@ import numpy as np
 from .errors import FitError
 
 
+# Blender's vertex group names hold 63 bytes (MAX_VGROUP_NAME, UTF-8); a longer one is cut, and then renamed
+# '....001' where the cut names clash, so that groups and bones would no longer match by name.
+MAX_GROUP_NAME_BYTES = 63
+
+
 def group_names(bone_names, prefix):
-    return [prefix + name for name in bone_names]
+    """@throws FitError for a name Blender would cut"""
+    names = [prefix + name for name in bone_names]
+    for name in names:
+        if len(name.encode("utf-8")) > MAX_GROUP_NAME_BYTES:
+            raise FitError(f"vertex group name '{name}' is longer than Blender's {MAX_GROUP_NAME_BYTES} bytes, and "
+                           f"would not match its bone: shorten the bone's name" + (" or the Group Prefix" if prefix else ""))
+    return names
 
 
 def group_members(groups, weights, bone_names, prefix=""):

@@ -46,3 +46,14 @@ def test_objects_sharing_a_mesh_are_refused_only_where_their_groups_differ():
     groups.check_shared_data(["shoe.L", "shoe.R"], ["shoe.L", "shoe.R"], [left, right])  # two meshes
     with pytest.raises(errors.FitError, match="'shoe.L' and 'shoe.R' share the mesh data 'shoe'.*Make Single User"):
         groups.check_shared_data(["body", "shoe.L", "shoe.R"], ["body", "shoe", "shoe"], [left, left, right])
+
+
+def test_a_group_name_blender_would_cut_is_refused():
+    # Blender cuts vertex group names at 63 bytes and renames clashing cuts '....001': 12 of 13 groups of bones
+    # named 59-63 characters, with the prefix DEF-, matched no bone.
+    long_name = "b" * 60
+    groups.group_members([[0]], [[1.0]], [long_name], "")  # 60 bytes: written as it is
+    with pytest.raises(errors.FitError, match="longer than Blender's 63 bytes.*or the Group Prefix"):
+        groups.group_members([[0]], [[1.0]], [long_name], "DEF-")
+    with pytest.raises(errors.FitError, match="shorten the bone's name$"):
+        groups.group_members([[0]], [[1.0]], ["é" * 32], "")  # 64 bytes in UTF-8, 32 characters

@@ -45,6 +45,21 @@ def test_a_mesh_without_faces(chick):
     fails_unchanged(armature, meshes + [points], "mesh 'Points' has no faces")
 
 
+def test_a_mesh_left_in_edit_mode_behind_the_active_armature(chick):
+    # The fit wrote the bones, then Blender refused the vertex groups of a mesh in Edit Mode, and the put-back failed
+    # the same way: the bones stayed moved and the mesh lost its groups.
+    armature, meshes = chick
+    bs.select(meshes, meshes[0])
+    bpy.ops.object.mode_set(mode='EDIT')
+    armature.select_set(True)
+    bpy.context.view_layer.objects.active = armature
+    before = bs.scene_state(armature, meshes)
+    with pytest.raises(RuntimeError, match=f"'{meshes[0].name}' is in Edit Mode: switch it to Object Mode first"):
+        bpy.ops.object.cvt_fit_armature()
+    assert meshes[0].mode == 'EDIT'
+    bs.assert_same_state(bs.scene_state(armature, meshes), before)
+
+
 def test_no_deform_bones(chick):
     armature, meshes = chick
     for bone in armature.data.bones:

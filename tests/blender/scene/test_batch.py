@@ -118,3 +118,28 @@ def test_a_failed_fit_exits_non_zero_and_saves_nothing(tmp_path):
     error, = our_errors(completed)
     assert "armature 'Armature': cannot fit" in error and "volume" in error
     assert not (tmp_path / "never.blend").exists()
+
+
+def test_an_output_that_is_a_directory_is_refused(chick_file, tmp_path):
+    # Blender moved the directory aside (to DIR1) and saved the .blend under its name, and the run exited 0.
+    blend, _ = chick_file
+    directory = tmp_path / "out"
+    directory.mkdir()
+    (directory / "keep.txt").write_text("mine\n")
+    completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", "--output", directory)
+    assert completed.returncode == 2
+    error, = our_errors(completed)
+    assert f"--output {directory} is a directory" in error
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"] and (directory / "keep.txt").read_text() == "mine\n"
+
+
+def test_a_report_that_cannot_be_written_leaves_nothing_saved(chick_file, tmp_path):
+    blend, _ = chick_file
+    blocked = tmp_path / "file"
+    blocked.write_text("")  # a file where the report's folder would be
+    completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", "--output", tmp_path / "never.blend",
+                          "--report", blocked / "report.json")
+    assert completed.returncode == 1
+    error, = our_errors(completed)
+    assert f"--report {blocked / 'report.json'}:" in error
+    assert not (tmp_path / "never.blend").exists()

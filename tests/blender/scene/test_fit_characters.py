@@ -171,3 +171,20 @@ def test_a_mesh_bound_to_another_armature_keeps_it_and_the_report_says_so(empty_
     entry, _ = addon.blender.pipeline.fit(bpy.context, new, meshes, addon.core.options.FitOptions(move_bones=False))
     assert sorted(m.object.name for m in meshes[0].modifiers if m.type == 'ARMATURE') == sorted([old.name, new.name])
     assert any(f"Armature modifier for '{old.name}'" in warning for warning in entry["warnings"]), entry["warnings"]
+
+
+def test_selected_bones_are_refit_in_the_rig_as_it_stands(empty_scene):
+    """Align First's Auto measures the rig by the bones Deform Bones would fit, whichever are selected: sized by the
+    one selected bone (0.24 of the Chick's size) it placed the whole rig on the mesh's box, four times its size."""
+    def fitted(align):
+        bpy.ops.wm.read_homefile(use_empty=True)
+        armature, meshes = bs.import_fbx(bs.character("Chick"))
+        for bone in armature.data.bones:
+            bone.select = bone.select_head = bone.select_tail = False
+        armature.data.bones[0].select = True
+        bs.select(meshes + [armature], armature)
+        assert bpy.ops.object.cvt_fit_armature(bones='SELECTED', align=align) == {'FINISHED'}
+        return bs.world_ends(armature)
+
+    auto, off = fitted('AUTO'), fitted('OFF')
+    assert max(np.abs(np.subtract(auto[name][k], off[name][k])).max() for name in off for k in (0, 1)) < 1e-9

@@ -108,3 +108,28 @@ def test_a_loose_vertex_far_off_changes_nothing(empty_scene, addon):
     (matrix, groups), others = loose_weights[0], loose_weights[1:]
     same_weights(weights, [(matrix[:-1], groups)] + others, 1e-9)
     assert abs(matrix[-1].sum() - 1) < 2e-3  # the loose vertex wholly in its nearest bones, as Automatic Weights does
+
+
+def test_objects_parented_to_a_bone_stay_where_they_are(empty_scene, addon):
+    """A prop parented to a bone followed the bone's new rest pose, away from the character's hand; so did a mesh
+    fitted while parented to one of its bones."""
+    armature, meshes, _, _ = bs.displaced_character(bs.character("Male_Casual"))
+    armature.animation_data_clear()
+    for bone in armature.pose.bones:
+        bone.matrix_basis = Matrix()
+    bpy.ops.mesh.primitive_cube_add(size=0.1, location=(0.5, 0.1, 1.2))
+    prop = bpy.context.active_object
+    hand = next(bone.name for bone in armature.data.bones if "Hand" in bone.name)
+    world = prop.matrix_world.copy()
+    prop.parent, prop.parent_type, prop.parent_bone = armature, 'BONE', hand
+    prop.matrix_world = world
+    bpy.context.view_layer.update()
+    before, basis = prop.matrix_world.copy(), prop.matrix_basis.copy()
+    ends_before = bs.world_ends(armature)
+    bs.select(meshes + [armature], armature)
+    addon.blender.pipeline.fit(bpy.context, armature, meshes, addon.core.options.FitOptions(**REFIT))
+    bpy.context.view_layer.update()
+    moved = max(np.abs(np.subtract(bs.world_ends(armature)[name][0], ends_before[name][0])).max() for name in ends_before)
+    assert moved > 0.01  # the bones did move
+    assert np.abs(np.array(prop.matrix_world) - np.array(before)).max() < 1e-5
+    assert prop.parent_bone == hand and prop.matrix_basis == basis  # its parent inverse took the change

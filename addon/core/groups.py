@@ -17,7 +17,8 @@ def group_names(bone_names, prefix):
     for name in names:
         if len(name.encode("utf-8")) > MAX_GROUP_NAME_BYTES:
             raise FitError(f"vertex group name '{name}' is longer than Blender's {MAX_GROUP_NAME_BYTES} bytes, and "
-                           f"would not match its bone: shorten the bone's name" + (" or the Group Prefix" if prefix else ""))
+                           "would not match its bone: shorten the bone's name"
+                           + (" or the Group Prefix" if prefix else ""))
     return names
 
 

@@ -129,7 +129,8 @@ def test_objects_parented_to_a_bone_stay_where_they_are(empty_scene, addon):
     bs.select(meshes + [armature], armature)
     addon.blender.pipeline.fit(bpy.context, armature, meshes, addon.core.options.FitOptions(**REFIT))
     bpy.context.view_layer.update()
-    moved = max(np.abs(np.subtract(bs.world_ends(armature)[name][0], ends_before[name][0])).max() for name in ends_before)
+    ends_after = bs.world_ends(armature)
+    moved = max(np.abs(np.subtract(ends_after[name][0], ends_before[name][0])).max() for name in ends_before)
     assert moved > 0.01  # the bones did move
     assert np.abs(np.array(prop.matrix_world) - np.array(before)).max() < 1e-5
     assert prop.parent_bone == hand and prop.matrix_basis == basis  # its parent inverse took the change

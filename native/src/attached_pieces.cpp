@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -52,9 +53,15 @@ std::vector<int> attached_piece_labels(const Points& V, const Triangles& T, cons
   std::vector<int> result(V.rows(), -1);
   if (E.rows() == 0) return result;
   const std::vector<int> piece_of = surface_pieces(V, T);
+  // A vertex apart from every triangle is no piece of the surface: it keeps the weights the heat gave it (those of
+  // the nearest surface vertex). As a piece of its own it was attached, and given wholly to one group: a mesh under
+  // a Subdivision modifier, whose own vertices the add-on appends in no triangle, lost its smooth weights.
+  std::set<int> surface;  // the pieces with a triangle
+  for (Eigen::Index t = 0; t < T.rows(); ++t) surface.insert(piece_of[T(t, 0)]);
   std::map<int, std::size_t> index;
   std::vector<Piece> pieces;
   for (Eigen::Index i = 0; i < V.rows(); ++i) {
+    if (surface.count(piece_of[i]) == 0) continue;
     const auto [it, added] = index.emplace(piece_of[i], pieces.size());
     if (added) pieces.emplace_back();
     Piece& p = pieces[it->second];

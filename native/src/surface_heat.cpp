@@ -17,6 +17,7 @@
 #include "graphcvt/domain.h"
 #include "graphcvt/graph.h"
 #include "graphcvt/position_ids.h"
+#include "indexed_point_tree.h"
 #include "thread_count.h"
 #include "top_weights.h"
 
@@ -120,6 +121,30 @@ bool enters_surface(const Tree& tree, const Vec3& p, const Vec3& q) {
     if (normal * Kernel::Vector_3(direction.x(), direction.y(), direction.z()) < 0) return true;
   }
   return false;
+}
+
+// Per position, the position whose weights it takes: its own, or for a position of no triangle (a loose vertex, or
+// one the add-on appends for a modifier that changed the vertex count) the nearest position of a triangle, whose
+// heat is the surface's. Alone, a loose vertex saw only its nearest segment, and its weight there was 1: a mesh under
+// a Subdivision modifier got hard weights on all its own vertices (1 of 127 in more than one group, against 113).
+std::vector<int> weight_sources(const Points& P, const Triangles& F) {
+  std::vector<int> source(P.rows());
+  std::iota(source.begin(), source.end(), 0);
+  std::vector<bool> in_triangle(P.rows(), false);
+  for (Eigen::Index t = 0; t < F.rows(); ++t)
+    for (int c = 0; c < 3; ++c) in_triangle[F(t, c)] = true;
+  std::vector<indexed_points::Point> points;
+  std::vector<int> index;
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    if (in_triangle[i]) points.emplace_back(P(i, 0), P(i, 1), P(i, 2)), index.push_back(static_cast<int>(i));
+  if (points.empty() || points.size() == static_cast<std::size_t>(P.rows())) return source;
+  const indexed_points::Tree tree = indexed_points::tree_of(points, index);
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    if (in_triangle[i]) continue;
+    const indexed_points::NearestSearch search(tree, indexed_points::Point(P(i, 0), P(i, 1), P(i, 2)), 1);
+    source[i] = boost::get<1>(search.begin()->first);
+  }
+  return source;
 }
 
 // Cotangent of the angle at o in triangle (o, a, b), bounded for degenerate triangles.
@@ -264,7 +289,9 @@ VertexWeights heat_weights(const Points& V, const Triangles& T, const Points& X,
   VertexWeights weights;
   weights.segment.resize(V.rows(), weights_per_vertex);
   weights.weight.resize(V.rows(), weights_per_vertex);
-  for (Eigen::Index i = 0; i < V.rows(); ++i) top.write(soup.weld[i], weights.segment.row(i), weights.weight.row(i));
+  const std::vector<int> taken_from = weight_sources(P, F);
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    top.write(taken_from[soup.weld[i]], weights.segment.row(i), weights.weight.row(i));
   return weights;
 }
 

@@ -95,11 +95,22 @@ TEST(surface_heat, a_piece_that_sees_no_segment_takes_its_nearest_unseen) {
             heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E));
 }
 
-TEST(surface_heat, a_vertex_of_no_triangle_goes_to_its_nearest_segment) {
+TEST(surface_heat, a_vertex_of_no_triangle_takes_the_weights_of_the_nearest_surface_vertex) {
+  // Alone, it took its nearest segment with weight 1: a mesh under a Subdivision modifier, whose own vertices the
+  // add-on appends to the soup in no triangle, got hard weights on every one of them.
   Bar bar;
-  bar.mesh.V.conservativeResize(bar.mesh.V.rows() + 1, 3);
-  bar.mesh.V.row(bar.mesh.V.rows() - 1) << 3.9, 5, 0.5;
-  EXPECT_EQ(heat_labels(bar.mesh.V, bar.mesh.T, bar.X, bar.E).back(), 1);
+  const Eigen::Index n = bar.mesh.V.rows();
+  Eigen::Index near_joint = 0;  // the surface vertex nearest the joint, where the two segments blend
+  for (Eigen::Index i = 0; i < n; ++i)
+    if ((bar.mesh.V.row(i) - bar.X.row(1)).norm() < (bar.mesh.V.row(near_joint) - bar.X.row(1)).norm()) near_joint = i;
+  bar.mesh.V.conservativeResize(n + 2, 3);
+  bar.mesh.V.row(n) = bar.mesh.V.row(near_joint) + Eigen::RowVector3d(0, 0, 0.01);
+  bar.mesh.V.row(n + 1) << 3.9, 5, 0.5;
+  const VertexWeights weights = heat_weights(bar.mesh.V, bar.mesh.T, bar.X, bar.E);
+  EXPECT_EQ(weights.segment.row(n), weights.segment.row(near_joint));
+  EXPECT_EQ(weights.weight.row(n), weights.weight.row(near_joint));
+  EXPECT_GT(weights.weight(n, 1), 0.1);  // blended, not wholly one segment's
+  EXPECT_EQ(weights.segment(n + 1, 0), 1);  // far off, the nearest surface vertex's: the end at x = 4
 }
 
 TEST(surface_heat, a_soup_whose_every_triangle_repeats_a_corner_gives_each_vertex_its_nearest_segment) {

@@ -68,3 +68,22 @@ def test_a_half_with_a_mirror_modifier_weights_as_the_whole_and_its_mirror_follo
     bpy.context.view_layer.update()
     moved = np.linalg.norm(evaluated_positions() - rest, axis=1) > 1e-4
     assert moved.any() and (rest[moved, 0] < 0).all()
+
+
+def test_a_mesh_under_a_subdivision_modifier_keeps_smooth_weights(empty_scene, addon):
+    # The mesh's own vertices are no vertices of the subdivided surface: the add-on appends them to the soup in no
+    # triangle, and alone each took its nearest bone wholly (1 of the Chick's 127 vertices in more than one group,
+    # against 113 without the modifier). They take the weights of the nearest surface vertex now.
+    armature, (body,) = bs.import_fbx(bs.character("Male_Casual"))
+    armature.animation_data_clear()
+    for bone in armature.pose.bones:
+        bone.matrix_basis = Matrix()
+    options = addon.core.options.FitOptions(move_bones=False)
+    addon.blender.pipeline.fit(bpy.context, armature, [body], options)
+    plain = bs.group_memberships(body)
+    body.modifiers.new("Subdivision", 'SUBSURF').levels = 1
+    addon.blender.pipeline.fit(bpy.context, armature, [body], options)
+    subdivided = bs.group_memberships(body)
+    blended, blended_plain = ((subdivided > 0).sum(axis=1) > 1).mean(), ((plain > 0).sum(axis=1) > 1).mean()
+    assert blended > 0.5 * blended_plain, (blended, blended_plain)
+    np.testing.assert_allclose(subdivided.sum(axis=1), 1, atol=5e-3)

@@ -139,6 +139,11 @@ def read_mesh(depsgraph, obj):
         matrix = np.array(evaluated.matrix_world, dtype=np.float64)
     finally:
         evaluated.to_mesh_clear()
+    if len(triangles) == 0 and len(obj.data.polygons) > 0:
+        # build_soup would say the mesh has no faces, and it has: its modifiers took them (a Mask of an empty group).
+        shown = [m.name for m in obj.modifiers if m.show_viewport]
+        raise FitError(f"mesh '{obj.name}' has no faces after its modifiers ({', '.join(shown)}): check them, or "
+                       "turn them off in the viewport")
     own = None
     if len(vertices) != 3 * len(obj.data.vertices):
         # A modifier changed the vertex count: label the object's own vertices where they are without modifiers.

@@ -60,6 +60,14 @@ def test_a_mesh_left_in_edit_mode_behind_the_active_armature(chick):
     bs.assert_same_state(bs.scene_state(armature, meshes), before)
 
 
+def test_a_mesh_whose_modifiers_remove_every_face(chick):
+    # "has no faces" was said of a mesh with 169 of them: a Mask modifier of an empty group had removed them all.
+    armature, meshes = chick
+    mask = meshes[0].modifiers.new("Mask", 'MASK')
+    mask.vertex_group = meshes[0].vertex_groups.new(name="empty").name
+    fails_unchanged(armature, meshes, f"mesh '{meshes[0].name}' has no faces after its modifiers \\(.*Mask\\)")
+
+
 def test_no_deform_bones(chick):
     armature, meshes = chick
     for bone in armature.data.bones:

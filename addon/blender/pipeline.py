@@ -92,6 +92,17 @@ def describe_error(error):
     return str(error) if isinstance(error, FitError) else f"{type(error).__name__}: {error}"
 
 
+def locked_group_notes(meshes, members):
+    """Warnings for locked vertex groups the fit rewrites: the lock guards weight painting, not a fit asked for."""
+    notes = []
+    for obj, obj_members in zip(meshes, members):
+        written = {name for name, _, _ in obj_members}
+        locked = [group.name for group in obj.vertex_groups if group.lock_weight and group.name in written]
+        if locked:
+            notes.append(f"mesh '{obj.name}': locked vertex groups rewritten (still locked): {', '.join(locked)}")
+    return notes
+
+
 def apply(context, prepared, result):
     """Write a finished fit into the scene.
 
@@ -114,6 +125,7 @@ def apply(context, prepared, result):
         members = [group_members(part_bones, part_weights, result["bone_names"], options.group_prefix)
                    for part_bones, part_weights in zip(soup.labels_of(bones), soup.labels_of(weights))]
         check_shared_data([obj.name for obj in prepared.meshes], [obj.data.name_full for obj in prepared.meshes], members)
+    locked = locked_group_notes(prepared.meshes, members) if members is not None else []
     snapshot = Snapshot(prepared.armature, prepared.meshes)
     try:
         if options.move_bones:
@@ -130,7 +142,7 @@ def apply(context, prepared, result):
         raise FitError(f"writing the fit failed, the scene was put back: {describe_error(error)}") from error
     entry = report_entry(result, prepared.armature.name, [obj.name for obj in prepared.meshes],
                          len(prepared.soup.V), len(prepared.soup.T))
-    entry["warnings"][:0] = prepared.notes
+    entry["warnings"][:0] = prepared.notes + locked
     return entry
 
 

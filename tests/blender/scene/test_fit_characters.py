@@ -188,3 +188,14 @@ def test_selected_bones_are_refit_in_the_rig_as_it_stands(empty_scene):
 
     auto, off = fitted('AUTO'), fitted('OFF')
     assert max(np.abs(np.subtract(auto[name][k], off[name][k])).max() for name in off for k in (0, 1)) < 1e-9
+
+
+def test_a_locked_group_rewritten_is_named(empty_scene, addon):
+    armature, meshes = bs.import_fbx(bs.character("Chick"))
+    locked = meshes[0].vertex_groups[0]
+    locked.lock_weight = True
+    name = locked.name
+    options = addon.core.options.FitOptions(move_bones=False)
+    entry, _ = addon.blender.pipeline.fit(bpy.context, armature, meshes, options)
+    assert any("locked vertex groups rewritten" in warning and name in warning for warning in entry["warnings"])
+    assert meshes[0].vertex_groups[name].lock_weight

@@ -34,13 +34,20 @@ def half_with_mirror(body):
     return half
 
 
-def test_a_half_with_a_mirror_modifier_weights_as_the_whole_and_its_mirror_follows_the_other_side(empty_scene, addon):
+def weighted_human(addon):
+    """The bundled human at rest (its file's animation cleared), weighted to its own rig with Move Bones off:
+    @return (armature, body, those options)"""
     armature, (body,) = bs.import_fbx(bs.character("Male_Casual"))
     armature.animation_data_clear()
     for bone in armature.pose.bones:
         bone.matrix_basis = Matrix()
     options = addon.core.options.FitOptions(move_bones=False)
     addon.blender.pipeline.fit(bpy.context, armature, [body], options)
+    return armature, body, options
+
+
+def test_a_half_with_a_mirror_modifier_weights_as_the_whole_and_its_mirror_follows_the_other_side(empty_scene, addon):
+    armature, body, options = weighted_human(addon)
     whole = weights_by_name(body)
     whole_positions = np.array([tuple(body.matrix_world @ v.co) for v in body.data.vertices])
 
@@ -72,14 +79,9 @@ def test_a_half_with_a_mirror_modifier_weights_as_the_whole_and_its_mirror_follo
 
 def test_a_mesh_under_a_subdivision_modifier_keeps_smooth_weights(empty_scene, addon):
     # The mesh's own vertices are no vertices of the subdivided surface: the add-on appends them to the soup in no
-    # triangle, and alone each took its nearest bone wholly (1 of the Chick's 127 vertices in more than one group,
-    # against 113 without the modifier). They take the weights of the nearest surface vertex now.
-    armature, (body,) = bs.import_fbx(bs.character("Male_Casual"))
-    armature.animation_data_clear()
-    for bone in armature.pose.bones:
-        bone.matrix_basis = Matrix()
-    options = addon.core.options.FitOptions(move_bones=False)
-    addon.blender.pipeline.fit(bpy.context, armature, [body], options)
+    # triangle, and alone each took its nearest bone wholly (1% of its vertices in more than one group,
+    # against 66% without the modifier). They take the weights of the nearest surface vertex now.
+    armature, body, options = weighted_human(addon)
     plain = bs.group_memberships(body)
     body.modifiers.new("Subdivision", 'SUBSURF').levels = 1
     addon.blender.pipeline.fit(bpy.context, armature, [body], options)

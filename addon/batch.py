@@ -61,7 +61,8 @@ def parse_arguments(argv):
     parser.add_argument("--sampling", type=float, default=0.02,
                         help="sampling interval as a fraction of the bbox diagonal (default 0.02)")
     parser.add_argument("--bones", choices=("deform", "selected"), default="deform",
-                        help="fit every deform bone, or the selected ones as saved in the file")
+                        help="fit every deform bone, or the selected ones as saved in the file (the other deform "
+                             "bones stay, and are weighted with them)")
     parser.add_argument("--hard-weights", action="store_true",
                         help="each vertex wholly to its own bone (weight 1.0) instead of the heat's blend")
     parser.add_argument("--segmentation", choices=("automatic", "heat", "cells"), default="automatic",

@@ -14,6 +14,7 @@ add_executable(graphcvt_tests
   native/test_gradient.cpp
   native/test_fit.cpp
   native/test_centring_fit.cpp
+  native/test_fixed_bones.cpp
   native/test_surface_heat.cpp
   native/test_mirror_symmetry.cpp
   native/test_facing.cpp

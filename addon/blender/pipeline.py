@@ -151,7 +151,7 @@ def finish(context, prepared, job):
 
     @return (report entry, status line)
     @throws FitError; the scene is then as it was"""
-    result = engine_result(job)
+    result = dict(engine_result(job), fixed_bones=[bone["name"] for bone in prepared.engine_bones if bone["fixed"]])
     entry = apply(context, prepared, result)
     return entry, summary_line(result, len(prepared.meshes), prepared.options.move_bones)
 

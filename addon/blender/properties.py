@@ -17,7 +17,8 @@ _METHODS = (
 _BONE_CHOICES = (
     ("DEFORM", "Deform Bones", "Fit every deform bone but helpers: where the meshes are already weighted to the "
                                "armature, a bone whose group holds less than one vertex's worth follows its parent"),
-    ("SELECTED", "Selected Bones", "Fit the selected deform bones; the others follow their nearest fitted parent"))
+    ("SELECTED", "Selected Bones", "Fit the selected bones; the other deform bones stay where they are (but the "
+                                   "ends they share with selected ones) and are weighted with them"))
 _ALIGN_CHOICES = (
     ("AUTO", "Auto", "An armature clearly off the meshes (under 0.6 or over 1.6 times their size, or its middle a "
                      "quarter of their size from theirs, as one added at the origin at its own size) is first "

@@ -42,42 +42,64 @@ class ArmatureBones:
     def is_metarig(self):
         return bool(self.rigify_types)
 
+    def weighted(self):
+        """Whether the meshes are weighted to this armature: some deform bone's group adds up to HELPER_WEIGHT."""
+        return any(self.group_weights.get(name, 0) >= HELPER_WEIGHT for name, d in zip(self.names, self.deform) if d)
+
     def helpers(self):
-        """The deform bones that 'DEFORM' leaves out: their groups add up to less than HELPER_WEIGHT, where some
-        deform bone's add up to that much (the meshes are weighted to this armature)."""
-        deform = [name for name, d in zip(self.names, self.deform) if d]
-        if not any(self.group_weights.get(name, 0) >= HELPER_WEIGHT for name in deform):
+        """The deform bones that 'DEFORM' leaves out: where the meshes are weighted to this armature, those whose
+        groups add up to less than HELPER_WEIGHT."""
+        if not self.weighted():
             return []
-        return [name for name in deform if self.group_weights.get(name, HELPER_WEIGHT) < HELPER_WEIGHT]
+        return [name for name, d in zip(self.names, self.deform)
+                if d and self.group_weights.get(name, HELPER_WEIGHT) < HELPER_WEIGHT]
+
+    def left_out(self, which):
+        """The deform bones the fit leaves out: the helpers and Rigify's heel pivots, but those the user selected
+        ('SELECTED')."""
+        if which not in ("DEFORM", "SELECTED"):
+            raise FitError(f"unknown bone choice '{which}'")
+        chosen = {name for name, selected in zip(self.names, self.selected) if selected} if which == "SELECTED" else set()
+        # Not selected, a bone the meshes are weighted to stays; one without a group (a chain's `_end` leaf) has no
+        # weights to keep in step with the others, and follows.
+        ungrouped = [name for name, d in zip(self.names, self.deform) if d and name not in self.group_weights
+                     and name not in chosen] if which == "SELECTED" and self.weighted() else []
+        return {"helpers": [name for name in self.helpers() if name not in chosen],
+                "heel pivots": [name for name in heel_pivots(self) if name not in chosen], "ungrouped": ungrouped}
 
     def left_out_notes(self, which, moving):
-        """Report lines naming the deform bones that 'DEFORM' leaves out ('SELECTED' is the user's own choice)."""
-        if which != "DEFORM":
-            return []
+        """Report lines naming the deform bones that the fit leaves out."""
+        left_out = self.left_out(which)
         notes = []
-        if self.helpers():
-            left_out = "not fitted (they follow their parents)" if moving else "given no group"
-            notes.append(f"{left_out}, weighted by less than one vertex's worth: {', '.join(self.helpers())}")
-        if heel_pivots(self):
-            notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): {', '.join(heel_pivots(self))}")
+        if left_out["helpers"]:
+            kept = "not fitted (they follow their parents)" if moving else "given no group"
+            notes.append(f"{kept}, weighted by less than one vertex's worth: {', '.join(left_out['helpers'])}")
+        if left_out["heel pivots"]:
+            notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): "
+                         f"{', '.join(left_out['heel pivots'])}")
         return notes
 
     def fit_flags(self, which):
-        """Which bones the user asks to fit: every bone but the helpers ('DEFORM') or the selected ones
-        ('SELECTED'). The engine fits a bone only if it is also a deform bone of non-zero length."""
-        if which == "DEFORM":
-            left_out = set(self.helpers()) | set(heel_pivots(self))
-            return [name not in left_out for name in self.names]
+        """Which bones take part in the fit: every bone but those left out. The engine fits a bone only if it is also
+        a deform bone of non-zero length."""
+        left_out = {name for names in self.left_out(which).values() for name in names}
+        return [name not in left_out for name in self.names]
+
+    def fixed_flags(self, which):
+        """Which of them stay where they are: with 'SELECTED', the bones not selected. They still bound the
+        selected bones' cells and get their groups, so that a bone fitted alone stays in its part of the body
+        (left out, its neighbours let the Chick's shin's cells take the whole body: it left the leg) and every
+        vertex's weights add up to one (their groups kept their old weights: 1.2-2.0)."""
         if which == "SELECTED":
-            return list(self.selected)
-        raise FitError(f"unknown bone choice '{which}'")
+            return [not selected for selected in self.selected]
+        return [False] * len(self.names)
 
     def engine_bones(self, which):
         """The bone list of graphcvt.fit_bones, heads and tails in world space.
 
         @throws FitError when no bone would be fitted"""
-        fit = self.fit_flags(which)
-        if not any(f and d for f, d in zip(fit, self.deform)):
+        fit, fixed = self.fit_flags(which), self.fixed_flags(which)
+        if not any(f and d and not x for f, d, x in zip(fit, self.deform, fixed)):
             if which == "SELECTED":
                 raise FitError("no bones to fit: select deform bones of the armature (or fit all deform bones)")
             raise FitError("no bones to fit: the armature has no deform bones")
@@ -85,9 +107,9 @@ class ArmatureBones:
         tails = transform_points(self.matrix, self.tails)
         return [{"name": name, "parent": parent, "head": [float(c) for c in head],
                  "tail": [float(c) for c in tail], "connected": bool(connected), "deform": bool(deform),
-                 "fit": bool(f)}
-                for name, parent, head, tail, connected, deform, f
-                in zip(self.names, self.parents, heads, tails, self.connected, self.deform, fit)]
+                 "fit": bool(f), "fixed": bool(x)}
+                for name, parent, head, tail, connected, deform, f, x
+                in zip(self.names, self.parents, heads, tails, self.connected, self.deform, fit, fixed)]
 
     def local_ends(self, fitted):
         """New heads and tails in armature space from the engine's {name: (head, tail)} in world space.

@@ -194,6 +194,7 @@ std::vector<Bone> to_bones(const py::list& list) {
     if (d.contains("connected")) bone.connected = py::bool_(d["connected"]);
     if (d.contains("deform")) bone.deform = py::bool_(d["deform"]);
     if (d.contains("fit")) bone.fit = py::bool_(d["fit"]);
+    if (d.contains("fixed")) bone.fixed = py::bool_(d["fixed"]);
     bones.push_back(std::move(bone));
   }
   return bones;
@@ -428,6 +429,6 @@ PYBIND11_MODULE(graphcvt, m) {
       py::arg("shape_weight") = FitOptions{}.shape_weight, py::arg("axial_weight") = FitOptions{}.axial_weight,
       py::arg("pose_weight") = FitOptions{}.pose_weight, py::arg("segmentation") = "automatic",
       py::arg("mirror") = FitOptions{}.mirror, py::arg("cell_reach") = FitOptions{}.cell_reach,
-      "Fits an armature given as a list of dicts {name, parent, head, tail, connected, deform, fit}: returns "
+      "Fits an armature given as a list of dicts {name, parent, head, tail, connected, deform, fit, fixed}: returns "
       "dict(bones={name: (head, tail)}, bone_names, vertex_labels (index into bone_names), iterations, energy, ...).");
 }

@@ -69,9 +69,12 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
     fit_options.labelling[e] = !result.graph.segment_is_link[e];
   const MirrorPairs named_pairs = pairs_by_name(bones, result.graph);
   if (fit_options.mirror && fit_options.mirror_pairs.empty()) fit_options.mirror_pairs = named_pairs;
-  // Align First starts by turning the rig to face the mesh's way (facing.h); the rest of it is fit_graph's.
+  for (int j : fixed_joints(bones, result.graph)) fit_options.fixed_joints.push_back(j);
+  // Align First starts by turning the rig to face the mesh's way (facing.h); the rest of it is fit_graph's. It moves
+  // no graph with fixed joints.
+  const bool aligning = options.align && fit_options.fixed_joints.empty();
   Facing facing{result.graph.joints};
-  if (options.align && options.fixed_joints.empty()) facing = graph_facing(V, T, result.graph, named_pairs);
+  if (aligning) facing = graph_facing(V, T, result.graph, named_pairs);
   result.fit = fit_graph(V, T, facing.joints, result.graph.segments, fit_options);
   if (facing.guessed && !result.fit.cancelled) {
     // Neither feet nor toes say which way: the other quarter turn is fitted too, and the lower energy wins.
@@ -92,7 +95,7 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
                           "armature's toes point)"
                         : ""));
   const Points& joints = result.fit.cancelled ? result.graph.joints : result.fit.joints;
-  const bool joints_moved = options.move_joints || (options.align && options.fixed_joints.empty());
+  const bool joints_moved = options.move_joints || aligning;
   if (joints_moved) {
     result.head_tail = graph_to_bones(bones, result.graph, joints);
   } else {  // a segmentation alone: every bone as it came, not its end merged into a joint with a neighbour's

@@ -324,6 +324,17 @@ std::vector<int> parents_first_order(const std::vector<Bone>& bones) {
   return order;
 }
 
+std::vector<int> fixed_joints(const std::vector<Bone>& bones, const SkeletonGraph& graph) {
+  std::vector<int> state(graph.joints.rows(), 0);  // 0: no fitted bone ends here, 1: only fixed ones, 2: a free one
+  for (int b : graph.fitted_bones)
+    for (int j : {graph.bone_head_joint[b], graph.bone_tail_joint[b]})
+      state[j] = std::max(state[j], bones[b].fixed ? 1 : 2);
+  std::vector<int> fixed;
+  for (int j = 0; j < static_cast<int>(state.size()); ++j)
+    if (state[j] == 1) fixed.push_back(j);
+  return fixed;
+}
+
 SkeletonGraph skeleton_to_graph(const std::vector<Bone>& bones, const SkeletonOptions& options) {
   validate_bones(bones);
   const std::vector<int> parents = parent_indices(bones);

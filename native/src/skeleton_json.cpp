@@ -75,6 +75,7 @@ FileJoint read_joint(const json& joint, std::size_t index, std::size_t joint_cou
   bone.connected = read_bool(joint, "use_connect", where);
   bone.deform = read_bool(joint, "use_deform", where);
   bone.fit = joint.contains("fit") ? read_bool(joint, "fit", where) : true;
+  bone.fixed = joint.contains("fixed") ? read_bool(joint, "fixed", where) : false;
   return {bone, parent};
 }
 

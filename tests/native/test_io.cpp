@@ -174,7 +174,7 @@ json two_joints() {
     {"name": "Root", "parent": null, "head": [0, 0, 0], "tail": [0, 0, 1], "children": [1],
      "use_deform": true, "use_connect": false},
     {"name": "Hand.L", "parent": 0, "head": [0, 0, 1], "tail": [1, 0.5, 1.25], "children": [],
-     "use_deform": false, "use_connect": true, "fit": false}]})");
+     "use_deform": false, "use_connect": true, "fit": false, "fixed": true}]})");
 }
 
 // The parse of `document`, to be called by a matcher.
@@ -190,7 +190,8 @@ TEST(skeleton_json, reads_every_field) {
   EXPECT_EQ(bones[0].tail, Vec3(0, 0, 1));
   EXPECT_TRUE(bones[0].deform);
   EXPECT_FALSE(bones[0].connected);
-  EXPECT_TRUE(bones[0].fit);  // the default
+  EXPECT_TRUE(bones[0].fit);     // the default
+  EXPECT_FALSE(bones[0].fixed);  // the default
   EXPECT_EQ(bones[1].name, "Hand.L");
   EXPECT_EQ(bones[1].parent, "Root");
   EXPECT_EQ(bones[1].head, Vec3(0, 0, 1));
@@ -198,6 +199,7 @@ TEST(skeleton_json, reads_every_field) {
   EXPECT_FALSE(bones[1].deform);
   EXPECT_TRUE(bones[1].connected);
   EXPECT_FALSE(bones[1].fit);
+  EXPECT_TRUE(bones[1].fixed);
 }
 
 TEST(skeleton_json, null_tail_is_a_zero_length_bone) {
@@ -237,6 +239,7 @@ TEST(skeleton_json, wrong_types) {
   };
   EXPECT_THAT(parsing_with("use_deform", "yes"), throws_error_with("'Hand.L'): 'use_deform' must be true or false"));
   EXPECT_THAT(parsing_with("fit", 1), throws_error_with("'Hand.L'): 'fit' must be true or false"));
+  EXPECT_THAT(parsing_with("fixed", "no"), throws_error_with("'Hand.L'): 'fixed' must be true or false"));
   EXPECT_THAT(parsing_with("head", json::array({0, 0})),
               throws_error_with("'Hand.L'): 'head' must be a list of 3 numbers"));
   EXPECT_THAT(parsing_with("tail", json::array({0, "1", 0})), throws_error_with("'tail' must be a list of 3 numbers"));

@@ -172,6 +172,19 @@ def test_fit_bones_moves_bones_into_the_slab_and_labels_every_vertex(slab):
     assert np.linalg.norm(ik_tail - ik_head) == pytest.approx(0.2 * np.linalg.norm(tail - head) / np.linalg.norm([0.7, 0.2, 0]), rel=1e-6)
 
 
+def test_a_fixed_bone_stays_and_gets_a_group(slab):
+    """fixed=True (Selected Bones' unselected bones): the bone takes part and stays; the joint it shares with a free
+    bone moves."""
+    V, T = slab
+    bones = two_bone_arm()
+    bones[0]["fixed"] = True
+    r = graphcvt.fit_bones(V, T, bones, model="centring", threads=1)
+    head, tail = r["bones"]["upper"]
+    np.testing.assert_allclose(head, bones[0]["head"], atol=1e-12)
+    assert np.linalg.norm(tail - np.array(bones[0]["tail"])) > 1e-3  # "lower" ends there, and is free
+    assert r["bone_names"] == ["upper", "lower"] and 0 in set(r["vertex_labels"])
+
+
 def test_results_identical_for_one_and_two_threads(slab, chain):
     V, T = slab
     X, E = chain

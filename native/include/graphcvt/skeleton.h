@@ -16,6 +16,10 @@ struct Bone {
   bool connected = false;  // head is glued to the parent's tail
   bool deform = true;
   bool fit = true;  // the user's choice; a bone takes part only if fit && deform && long enough
+  // A bone that takes part but stays where it is: its cells bound its neighbours' and it gets a group. A joint
+  // stays unless a bone that is not fixed ends there (as in Blender's edit mode, a selected bone's ends move and
+  // with them the ends glued to them).
+  bool fixed = false;
 };
 
 struct SkeletonOptions {
@@ -44,6 +48,9 @@ void validate_bones(const std::vector<Bone>& bones);
 std::vector<int> parents_first_order(const std::vector<Bone>& bones);
 
 SkeletonGraph skeleton_to_graph(const std::vector<Bone>& bones, const SkeletonOptions& options = {});
+
+// The joints of the graph that only fixed bones end at (empty when no fitted bone is fixed), in increasing order.
+std::vector<int> fixed_joints(const std::vector<Bone>& bones, const SkeletonGraph& graph);
 
 // New (head, tail) of every bone: fitted bones from the fitted joints, the others moved rigidly (rotation,
 // uniform scale, translation) with the link that spans them (a forearm left out between a fitted upper arm and fitted

@@ -30,7 +30,7 @@ def test_engine_bones_are_in_world_space_with_the_users_choice():
     assert [b["name"] for b in bones] == ["root", "arm", "ik"]
     assert [b["parent"] for b in bones] == [None, "root", "arm"]
     assert bones[1]["head"] == [1.0, 2.0, 5.0] and bones[1]["tail"] == [1.0, 2.0, 7.0]
-    assert [b["fit"] for b in bones] == [False, True, False]
+    assert [b["fit"] for b in bones] == [True, True, True] and [b["fixed"] for b in bones] == [True, False, True]
     assert [b["deform"] for b in bones] == [True, True, False]
     assert [b["connected"] for b in bones] == [False, True, False]
     assert all(isinstance(c, float) for b in bones for c in b["head"] + b["tail"])
@@ -73,7 +73,12 @@ def test_deform_leaves_out_a_helper_the_meshes_weight_by_a_trace():
     bones.group_weights = {"root": 0.48, "arm": 240.0}
     assert bones.helpers() == ["root"]
     assert [b["fit"] for b in bones.engine_bones("DEFORM")] == [False, True, True]  # ik: no group
-    assert [b["fit"] for b in bones.engine_bones("SELECTED")] == [False, True, False]  # the user's choice stands
+    # the user's choice stands: a selected helper is fitted; the bones not selected stay, with their groups
+    # (ik, in no group of meshes weighted to the armature, has no weights to keep and follows)
+    assert [b["fit"] for b in bones.engine_bones("SELECTED")] == [False, True, False]
+    assert [b["fixed"] for b in bones.engine_bones("SELECTED")] == [True, False, True]
+    bones.selected = [True, True, False]
+    assert [b["fit"] for b in bones.engine_bones("SELECTED")] == [True, True, False]
     bones.group_weights = {"root": 0.48, "arm": 0.2}
     assert bones.helpers() == [] and all(b["fit"] for b in bones.engine_bones("DEFORM"))
     bones.group_weights = {}
@@ -87,4 +92,7 @@ def test_the_report_names_the_bones_deform_leaves_out():
     assert bones.left_out_notes("DEFORM", True) == \
         ["not fitted (they follow their parents), weighted by less than one vertex's worth: root"]
     assert bones.left_out_notes("DEFORM", False) == ["given no group, weighted by less than one vertex's worth: root"]
+    bones.selected = [True, False, False]
     assert bones.left_out_notes("SELECTED", True) == []
+    bones.selected = [False, True, False]
+    assert bones.left_out_notes("SELECTED", True) == bones.left_out_notes("DEFORM", True)

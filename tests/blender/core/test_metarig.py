@@ -30,7 +30,7 @@ def test_deform_leaves_out_rigify_heel_pivots_of_leg_rigs_only():
     armature = leg({"thigh": "limbs.leg"})
     assert armature.is_metarig() and metarig.heel_pivots(armature) == ["heel"]
     assert [b["fit"] for b in armature.engine_bones("DEFORM")] == [True, True, True, True, False]
-    assert all(b["fit"] for b in armature.engine_bones("SELECTED"))
+    assert all(b["fit"] for b in armature.engine_bones("SELECTED"))  # every bone selected, the heel too
     assert metarig.heel_pivots(leg({"thigh": "limbs.paw"})) == []
     assert metarig.heel_pivots(leg({"thigh": "limbs.leg"}, heel_children=True)) == []
     plain = leg({})

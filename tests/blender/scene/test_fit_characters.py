@@ -199,3 +199,40 @@ def test_a_locked_group_rewritten_is_named(empty_scene, addon):
     entry, _ = addon.blender.pipeline.fit(bpy.context, armature, meshes, options)
     assert any("locked vertex groups rewritten" in warning and name in warning for warning in entry["warnings"])
     assert meshes[0].vertex_groups[name].lock_weight
+
+
+def test_selected_bones_move_alone_and_every_deform_bone_is_weighted(empty_scene, addon):
+    """Selected Bones on one bone of the Chick's leg. The other bones used to be left out and follow: the shin's
+    cells were then the whole body, and it left the leg for the middle of the body (2.7 units, half the Chick's
+    size), its parent stretched after it; and only its group was written, while the other groups kept their old
+    weights (each vertex's weights added up to 1.2-2.0). Now the bones not selected stay where they are, but for the
+    ends they share with it, and are weighted with it, as a weights-only fit where the bones end weights them."""
+    armature, meshes = bs.import_fbx(bs.character("Chick"))
+    chosen = "Bone.004"  # the right shin: Bone.003 (thigh) -> Bone.004 -> Bone.005 (foot) -> Bone.005_end
+    for bone in armature.data.bones:
+        bone.select = bone.select_head = bone.select_tail = bone.name == chosen
+    start = bs.world_ends(armature)
+    low, high = bs.bbox(bs.world_vertices(meshes)[0])
+    bs.select(meshes + [armature], armature)
+    entry, _ = addon.blender.pipeline.fit(bpy.context, armature, meshes,
+                                          addon.core.options.FitOptions(bones="SELECTED", align="OFF"))
+    assert entry["fitted_bones"] == [chosen] and len(entry["weighted_bones"]) == 10  # the three _end leaves follow
+    ends = bs.world_ends(armature)
+    moved = [np.linalg.norm(ends[chosen][k] - start[chosen][k]) for k in (0, 1)]
+    assert 1e-4 < max(moved) < 0.05 * np.linalg.norm(high - low), moved  # it moved, within its leg
+    shared = {tuple(np.round(point, 6)) for point in start[chosen]}
+    for name, (head, tail) in start.items():
+        for k, point in enumerate((head, tail)):
+            if tuple(np.round(point, 6)) not in shared and name not in ("Bone.005_end",):
+                assert np.abs(ends[name][k] - point).max() < 1e-5, name  # the others stay
+    weights = bs.group_memberships(meshes[0])
+    names = [group.name for group in meshes[0].vertex_groups]
+    weighted = np.array([name in entry["weighted_bones"] for name in names])
+    assert weighted.sum() == len(entry["weighted_bones"])
+    bs.assert_blended(weights[:, weighted])  # every vertex's weights add up to 1
+
+    addon.blender.pipeline.fit(bpy.context, armature, meshes,
+                               addon.core.options.FitOptions(bones="SELECTED", move_bones=False))
+    again = bs.group_memberships(meshes[0])
+    assert [group.name for group in meshes[0].vertex_groups] == names
+    assert np.abs(again - weights).max() <= 1e-3

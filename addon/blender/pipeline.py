@@ -42,7 +42,7 @@ class PreparedFit:
 
 def prepare(context, armature, meshes, options):
     """@throws FitError naming the problem; the scene is unchanged"""
-    check_editable(armature, meshes)
+    check_editable(armature, meshes, options)
     if not options.move_bones and not options.write_groups:
         raise FitError("nothing to do: Move Bones and Vertex Groups are both off")
     bones = read_bones(armature, meshes)
@@ -110,7 +110,7 @@ def apply(context, prepared, result):
     @throws FitError for an unusable result, found before anything is written, or for an error while writing,
             after what was written has been put back"""
     try:
-        check_editable(prepared.armature, prepared.meshes)
+        check_editable(prepared.armature, prepared.meshes, prepared.options)
     except ReferenceError:
         raise FitError("an object of the fit was deleted while it ran") from None
     options = prepared.options

@@ -5,6 +5,7 @@ one read."""
 
 from contextlib import contextmanager
 
+import bpy
 import numpy as np
 
 from ..core.bones import ArmatureBones
@@ -30,14 +31,59 @@ def pick_meshes(context):
     return [obj for obj in context.selected_objects if obj.type == 'MESH']
 
 
-def check_editable(armature, meshes):
-    """Everything the fit will write must be writable, checked before anything is computed."""
+def linked(obj):
+    """The object or its data comes from a library (a library override's data may, too): read-only here."""
+    return obj.library is not None or (obj.data is not None and obj.data.library is not None)
+
+
+def posed(armature):
+    """Some bone of the armature's pose is moved from its rest position."""
+    identity = np.eye(4)
+    return any(not np.allclose(np.array(bone.matrix_basis), identity) for bone in armature.pose.bones)
+
+
+def why_hidden(view_layer, obj):
+    """How the object is kept out of view in this view layer, as the user would undo it."""
+    if obj.name not in view_layer.objects:
+        return "not in the view layer (its collection is excluded, or in no collection of this scene)"
+    if obj.hide_viewport:
+        return "disabled in viewports (its monitor icon)"
+    if obj.hide_get(view_layer=view_layer):
+        return "hidden (unhide it with Alt+H)"
+    return "in a hidden collection"
+
+
+def flattened(obj):
+    """The object's world transform has no volume (a scale of 0 along some axis): its contents have no size."""
+    linear = np.array(obj.matrix_world, dtype=np.float64)[:3, :3]
+    size = np.abs(linear).max()
+    return not size > 0 or abs(np.linalg.det(linear)) <= 1e-12 * size ** 3
+
+
+def check_editable(armature, meshes, options):
+    """Everything the fit will write must be writable, checked before anything is computed: the armature's bones
+    with Move Bones, the meshes' groups with Vertex Groups, their modifier and parent with Bind."""
     if armature.type != 'ARMATURE':
         raise FitError(f"'{armature.name}' is not an armature")
-    if armature.library is not None or armature.data.library is not None:
-        raise FitError(f"armature '{armature.name}' is linked from a library and cannot be edited")
-    if not armature.visible_get():
-        raise FitError(f"armature '{armature.name}' is hidden: its bones can only be edited when it is visible")
+    overridden = armature.override_library is not None or armature.data.override_library is not None
+    if options.move_bones and overridden:
+        raise FitError(f"armature '{armature.name}' is a library override, whose bones cannot be edited (make it "
+                       "local, or fit with Move Bones off)")
+    if options.move_bones and linked(armature):
+        raise FitError(f"armature '{armature.name}' is linked from a library and its bones cannot be edited (make it "
+                       "local, or fit with Move Bones off)")
+    if armature.data.library is not None and armature.data.pose_position != 'REST' and posed(armature):
+        raise FitError(f"armature '{armature.name}' is linked from a library and posed, and the fit cannot set it to "
+                       "Rest Position to read the meshes: clear its pose (Pose > Clear Transform), or make it local")
+    view_layer = bpy.context.view_layer
+    if options.move_bones and not armature.visible_get(view_layer=view_layer):
+        raise FitError(f"armature '{armature.name}' is {why_hidden(view_layer, armature)}: its bones can only be "
+                       "edited when it is visible")
+    for obj in [armature, *meshes]:
+        if flattened(obj):
+            scale = ", ".join(f"{s:g}" for s in obj.matrix_world.to_scale())
+            raise FitError(f"'{obj.name}' is scaled to nothing in the world (scale {scale}): give it (and its "
+                           "parents) a non-zero scale")
     for obj in [armature, *meshes]:
         # The fit writes in object mode. ModeGuard leaves the active object's mode; another object still in edit
         # mode (several can be) would refuse its vertex groups after the bones were written, and the put-back too.
@@ -47,8 +93,12 @@ def check_editable(armature, meshes):
     for obj in meshes:
         if obj.type != 'MESH':
             raise FitError(f"'{obj.name}' is not a mesh")
-        if obj.library is not None or obj.data.library is not None:
-            raise FitError(f"mesh '{obj.name}' is linked from a library and cannot be given vertex groups")
+        if options.write_groups and linked(obj):
+            raise FitError(f"mesh '{obj.name}' is linked from a library and cannot be given vertex groups (make it "
+                           "local, or fit with Vertex Groups off)")
+        if options.bind and obj.library is not None:
+            raise FitError(f"mesh '{obj.name}' is linked from a library and cannot be bound (make it local, or fit "
+                           "with Bind off)")
 
 
 def group_weights(meshes, names):
@@ -115,7 +165,7 @@ def rest_pose(context, armature):
     """The evaluated depsgraph with the armature in its rest pose; the pose setting is restored afterwards."""
     data = armature.data
     before = data.pose_position
-    if before != 'REST':
+    if before != 'REST' and (data.library is None or posed(armature)):  # linked, unposed: already at rest
         data.pose_position = 'REST'
     try:
         yield context.evaluated_depsgraph_get()

@@ -59,7 +59,7 @@ class ArmatureBones:
         ('SELECTED')."""
         if which not in ("DEFORM", "SELECTED"):
             raise FitError(f"unknown bone choice '{which}'")
-        chosen = {name for name, selected in zip(self.names, self.selected) if selected} if which == "SELECTED" else set()
+        chosen = {name for name, chose in zip(self.names, self.selected) if chose} if which == "SELECTED" else set()
         # Not selected, a bone the meshes are weighted to stays; one without a group (a chain's `_end` leaf) has no
         # weights to keep in step with the others, and follows.
         ungrouped = [name for name, d in zip(self.names, self.deform) if d and name not in self.group_weights

@@ -145,3 +145,30 @@ def test_a_cancelled_fit_writes_nothing(chick, addon):
     assert job.wait(60)
     assert job.error is None and job.cancelled and job.result["cancelled"]
     bs.assert_same_state(bs.scene_state(armature, meshes), before)
+
+
+def test_an_armature_out_of_view_is_named_so(chick, addon):
+    """'hidden' was said of an armature whose collection is excluded from the view layer, too."""
+    armature, meshes = chick
+    collection = bpy.data.collections.new("Rig")
+    bpy.context.scene.collection.children.link(collection)
+    collection.objects.link(armature)
+    bpy.context.scene.collection.objects.unlink(armature)
+    options = addon.core.options.FitOptions()
+    armature.hide_set(True)
+    with pytest.raises(addon.core.errors.FitError, match="is hidden \\(unhide it with Alt\\+H\\)"):
+        addon.blender.pipeline.fit(bpy.context, armature, meshes, options)
+    armature.hide_set(False)
+    bpy.context.view_layer.layer_collection.children["Rig"].exclude = True
+    with pytest.raises(addon.core.errors.FitError, match="is not in the view layer \\(its collection is excluded"):
+        addon.blender.pipeline.fit(bpy.context, armature, meshes, options)
+
+
+@pytest.mark.parametrize("which", ["armature", "mesh"])
+def test_an_object_scaled_to_nothing(chick, which):
+    """An armature at scale 0 was said to have 'bones of zero length'."""
+    armature, meshes = chick
+    (armature if which == "armature" else meshes[0]).scale[1] = 0
+    bpy.context.view_layer.update()
+    name = armature.name if which == "armature" else meshes[0].name
+    fails_unchanged(armature, meshes, f"'{name}' is scaled to nothing in the world \\(scale [0-9.]+, 0, [0-9.]+\\)")

@@ -94,6 +94,12 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
         (facing.guessed ? " (which way by the fit's energy, both ways fitted: neither the mesh's feet nor the "
                           "armature's toes point)"
                         : ""));
+  if (options.align && !aligning) {
+    const std::size_t held = fit_options.fixed_joints.size();
+    result.fit.warnings.push_back("Align First was not applied: fixed bones keep " + std::to_string(held) +
+                                  (held == 1 ? " joint" : " joints") +
+                                  " where they are, and the rig cannot move as a whole");
+  }
   const Points& joints = result.fit.cancelled ? result.graph.joints : result.fit.joints;
   const bool joints_moved = options.move_joints || aligning;
   if (joints_moved) {

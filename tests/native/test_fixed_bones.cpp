@@ -81,6 +81,21 @@ TEST(fixed_bones, bound_a_free_bone_between_them) {
   EXPECT_NEAR(middle, 0.3 + 0.85 * 2.5, 0.1);  // where it started along the bar
   EXPECT_NEAR(alone_middle, 2.0, 0.1);         // the bar's middle
   EXPECT_LT((bounded.head_tail[3].second - bones[3].tail).norm(), 1e-12);
+  EXPECT_TRUE(bounded.fit.warnings.empty());
+}
+
+// Align First moves the rig as a whole, which fixed joints forbid: it is not applied, and a warning says so.
+TEST(fixed_bones, keep_align_first_from_moving_the_rig) {
+  const Mesh mesh = box(Vec3(0, 0, 0), Vec3(4, 1, 1));
+  std::vector<Bone> bones = bar_chain();
+  bones[0].fixed = true;
+  FitOptions options = centring();
+  options.align = true;
+  const BoneFitResult fit = fit_bones(mesh.V, mesh.T, bones, options);
+  EXPECT_LT((fit.head_tail[0].first - bones[0].head).norm(), 1e-12);
+  ASSERT_EQ(fit.fit.warnings.size(), 1u);
+  EXPECT_NE(fit.fit.warnings[0].find("Align First was not applied: fixed bones keep 1 joint where"), std::string::npos)
+      << fit.fit.warnings[0];
 }
 
 }  // namespace

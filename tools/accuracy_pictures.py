@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Pictures of docs/accuracy.md ("Pictures"): the self case of tools/accuracy_self_cases.py (the artist's rig, hung,
+"""Pictures of docs/accuracy.md ("Pictures"): the self case of tools/accuracy_self_cases.py (the artist's rig,
 scaled 0.85 and every joint moved by 2% of the bbox diagonal D, seeded by the name) fitted back by the centring fit
 with Keep Pose 1, Align First, Mirror and Cell Reach 0.03 (helper bones left out), for a human, a quadruped and a
 bird (fits_good.png) and for three characters that still go wrong (fits_bad.png). Per character a front (x, z) and a side (y, z) view: the mesh's vertices coloured by
@@ -22,7 +22,7 @@ sys.path.insert(0, str(REPO / "build" / "python"))
 sys.path.insert(0, str(REPO / "tools"))
 import graphcvt  # noqa: E402
 import matplotlib  # noqa: E402
-from accuracy_self_cases import artist_bones, hang_floating_bones, heaviest_bone, perturbed, vertex_share  # noqa: E402
+from accuracy_self_cases import artist_bones, heaviest_bone, perturbed, vertex_share  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -39,7 +39,6 @@ def draw_character(axes, data, name):
     V, T = graphcvt.read_mesh(str(data / f"{name}.obj"))
     truth, carries_weight = artist_bones(data / f"{name}.json")
     start = [dict(b) for b in truth]
-    hang_floating_bones(start)
     perturbed(start, V, np.random.default_rng(zlib.crc32(name.encode())))
     r = graphcvt.fit_bones(V, T, start, model="centring", pose_weight=1.0, align=True, cell_reach=0.03, threads=1)
     weighted = [b["name"] for b, w in zip(truth, carries_weight) if w]  # scored as accuracy_self_cases.py does

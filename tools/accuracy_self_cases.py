@@ -14,7 +14,8 @@ returns it, unmoved).
                                                   [--data DIR] [NAME ...]
 
 Bones whose skin weights sum to less than one vertex's worth (--fit-weight) are not fitted (they follow their fitted
-ancestor); a fitted bone with no fitted ancestor is hung from the nearest end of an already placed fitted bone. Needs build/python."""
+ancestor; a fitted bone with no fitted ancestor is joined to the rest by the fit's own link, docs/math.md). Needs
+build/python."""
 import argparse
 import json
 import pathlib
@@ -48,24 +49,6 @@ def artist_bones(path, fit_weight=FIT_WEIGHT):
                   fit=bool(w > 0 and w >= fit_weight))
              for j, w in zip(joints, weight)]
     return bones, weight > 0
-
-
-def hang_floating_bones(bones):
-    by_name = {b["name"]: b for b in bones}
-
-    def fitted_ancestor(b):
-        p = b["parent"]
-        while p is not None and not by_name[p]["fit"]:
-            p = by_name[p]["parent"]
-        return p
-
-    placed = []
-    for b in bones:
-        if b["fit"] and fitted_ancestor(b) is None and placed:
-            _, nearest = min((np.linalg.norm(np.subtract(b["head"], o[k])), o["name"]) for o in placed for k in ("head", "tail"))
-            b["parent"], b["connected"] = nearest, False
-        if b["fit"]:
-            placed.append(b)
 
 
 def perturbed(bones, V, rng):
@@ -137,7 +120,6 @@ def cases(args, names):
         for name in names:
             V, _ = graphcvt.read_mesh(str(args.data / f"{name}.obj"))
             start = [dict(b) for b in artist_bones(args.data / f"{name}.json", args.fit_weight)[0]]
-            hang_floating_bones(start)
             perturbed(start, V, np.random.default_rng(zlib.crc32(name.encode())))  # seeded per character
             if args.turn:
                 turned(start, args.turn)
@@ -152,7 +134,6 @@ def cases(args, names):
                 continue
             source = group[(k + 1) % len(group)]
             start = [dict(b) for b in artist_bones(args.data / f"{source}.json", args.fit_weight)[0]]  # the source's
-            hang_floating_bones(start)
             bbox_mapped(start, graphcvt.read_mesh(str(args.data / f"{source}.obj"))[0],
                         graphcvt.read_mesh(str(args.data / f"{name}.obj"))[0])
             if args.turn:
@@ -213,7 +194,6 @@ def main():
         share = vertex_share(r, artist)
         start_shares.append(segmentation_share(V, T, start, artist))
         own = [dict(b) for b in truth]
-        hang_floating_bones(own)
         artist_shares.append(segmentation_share(V, T, own, artist))
         starts.append(before.mean())
         ends.append(after.mean())

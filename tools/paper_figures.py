@@ -117,11 +117,10 @@ def damaged(V, T, rng):
 def bundled_human():
     """tests/data/Male_Casual: its mesh (V, T) and its artist's rig as fit_bones' bone dicts."""
     sys.path.insert(0, str(REPO / "tools"))
-    from accuracy_self_cases import artist_bones, hang_floating_bones
+    from accuracy_self_cases import artist_bones
 
     V, T = graphcvt.read_mesh(str(REPO / "tests" / "data" / "Male_Casual.obj"))
     bones, _ = artist_bones(REPO / "tests" / "data" / "Male_Casual.json")
-    hang_floating_bones(bones)
     return V, T, bones
 
 

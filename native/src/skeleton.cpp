@@ -221,6 +221,28 @@ void add_links(const std::vector<Bone>& bones, const std::vector<int>& parents, 
   }
 }
 
+// A fitted bone with no fitted ancestor starts a part of the graph that no bone joins to the rest: a game rig's IK
+// foot under a floor root that is left out, or each of the Triceratops's ten chains. Apart, the parts move on their
+// own: from another dinosaur's rig the Stegosaurus's fit ended at 18.1% of the diagonal, 3.5% with them joined. Each
+// such bone after the first is joined by a link from the nearest end (ties: the first) of a fitted bone before it.
+void add_hanging_links(const std::vector<Bone>& bones, const std::vector<int>& parents, const std::vector<bool>& fitted,
+                       const SkeletonGraph& graph, SegmentList& segments) {
+  for (std::size_t k = 1; k < graph.fitted_bones.size(); ++k) {
+    const int b = graph.fitted_bones[k];
+    if (nearest_fitted_ancestor(b, parents, fitted) >= 0) continue;
+    int from = -1, owner = -1;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < k; ++i) {
+      const int o = graph.fitted_bones[i];
+      for (const int j : {graph.bone_head_joint[o], graph.bone_tail_joint[o]}) {
+        const double d = ((j == graph.bone_head_joint[o] ? bones[o].head : bones[o].tail) - bones[b].head).norm();
+        if (d < nearest) nearest = d, from = j, owner = o;
+      }
+    }
+    segments.add(from, graph.bone_head_joint[b], owner, true);
+  }
+}
+
 // The unfitted bones between a fitted child and its carrier lie along the child's link: each takes the link of
 // its nearest such descendant (fewest bones down), so that it turns with the link and not with the carrier alone,
 // whose turn a short carrier magnifies along a long chain (the Avocado's forearm and hand, left out between a
@@ -362,6 +384,7 @@ SkeletonGraph skeleton_to_graph(const std::vector<Bone>& bones, const SkeletonOp
   graph.spanning_link.assign(n, {-1, -1});
   if (options.link_unconnected) {
     add_links(bones, parents, fitted, graph, segments);
+    add_hanging_links(bones, parents, fitted, graph, segments);
     add_spanning_links(bones, parents, fitted, graph);
   }
   graph.joints = merger.points();

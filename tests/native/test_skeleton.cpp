@@ -196,6 +196,27 @@ TEST(skeleton_to_graph, unfitted_bones_are_carried_by_nearest_fitted_ancestor) {
   EXPECT_EQ(g.segments.rows(), 1);
 }
 
+// A game rig's IK feet under a floor root that is left out: each foot has no fitted ancestor, and a link joins it
+// to the nearest end of a fitted bone before it (the leg's ankle), so that no part of the graph moves on its own.
+TEST(skeleton_to_graph, fitted_bones_without_fitted_ancestor_hang_from_the_nearest_end) {
+  std::vector<Bone> bones = {bone("root", "", {0, 0, -1}, {0, 0, -0.5}), bone("Body", "root", {0, 0, 1}, {0, 0, 2}),
+                             bone("Leg", "Body", {0, 0, 1}, {0.3, 0, 0.1}),
+                             bone("Foot", "root", {0.3, 0, 0}, {0.3, 0.4, 0}),
+                             bone("Toe", "Foot", {0.3, 0.4, 0}, {0.3, 0.5, 0}, true)};
+  bones[0].fit = false;
+  const SkeletonGraph g = skeleton_to_graph(bones);
+  EXPECT_EQ(g.fitted_bones, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(link_count(g), 1);
+  const auto link = std::find(g.segment_is_link.begin(), g.segment_is_link.end(), true) - g.segment_is_link.begin();
+  EXPECT_EQ(g.segments(link, 0), g.bone_tail_joint[2]);  // the ankle, 0.1 from the foot's head
+  EXPECT_EQ(g.segments(link, 1), g.bone_head_joint[3]);
+  EXPECT_EQ(g.segment_bone[link], 2);  // its cells' vertices go to the leg
+  EXPECT_EQ(g.carrier[0], -1);
+  // The first fitted bone hangs from nothing, and a foot whose head is a joint already needs no link.
+  bones[3].head = Vec3(0.3, 0, 0.1);
+  EXPECT_EQ(link_count(skeleton_to_graph(bones)), 0);
+}
+
 TEST(skeleton_to_graph, nothing_to_fit_throws) {
   std::vector<Bone> bones = connected_chain();
   for (Bone& b : bones) b.deform = false;

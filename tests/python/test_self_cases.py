@@ -28,7 +28,6 @@ def self_case(mesh, rig, seed_name, fit_weight=cases.FIT_WEIGHT):
     V, T = graphcvt.read_mesh(str(mesh))
     truth, weighted = cases.artist_bones(rig, fit_weight)
     start = [dict(b) for b in truth]
-    cases.hang_floating_bones(start)
     cases.perturbed(start, V, np.random.default_rng(zlib.crc32(seed_name.encode())))
     return V, T, truth, weighted, start, np.linalg.norm(V.max(0) - V.min(0))
 

@@ -17,6 +17,7 @@ from ..core.metarig import metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
 from ..core.summary import report_entry, summary_line
+from .crotch import legs_to_crotch
 from .modes import ModeGuard
 from .scene_read import check_editable, other_armature_notes, read_bones, read_meshes
 from .scene_write import bind, write_rest_pose, write_vertex_groups
@@ -70,6 +71,9 @@ def prepare(context, armature, meshes, options):
                                 faces_across)
     engine_bones = placed_bones(placement)
     notes += [placement.note] if placement.note else []
+    if options.move_bones and bones.is_metarig():
+        engine_bones, note = legs_to_crotch(engine_bones, bones, soup)
+        notes += [note] if note else []
     notes += other_armature_notes(armature, meshes) if options.bind else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, align=placement.align, notes=notes)

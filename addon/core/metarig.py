@@ -48,6 +48,13 @@ def metarig_options(name, bones, options):
     return options, notes
 
 
+def leg_bases(bones):
+    """The bones that start a Rigify leg (the thighs), in the armature's order.
+
+    @param bones core.bones.ArmatureBones"""
+    return [name for name in bones.names if bones.rigify_types.get(name) == RIGIFY_LEG]
+
+
 def heel_pivots(bones):
     """A Rigify metarig's heel pivot markers (RIGIFY_LEG), which 'DEFORM' leaves out: they follow their foot.
 

@@ -75,8 +75,8 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
 def test_metarig_joints_come_to_the_artists(empty_scene):
     """The bundled human's own rig is the ground truth: the metarig's 14 joints that it has too (shoulders, elbows,
     wrists, hips, knees, ankles, the neck's base, the head's; bs.metarig_joint_map) start 4.0% of the bbox diagonal
-    from the artist's as human_with_metarig stands the metarig, and the add-on's defaults bring them to 2.1%
-    (docs/accuracy.md, "Metarig cases", where the hips' 6% is a convention: Rigify's thigh starts in the pelvis)."""
+    from the artist's as human_with_metarig stands the metarig, and the add-on's defaults bring them to 1.9%
+    (docs/accuracy.md, "Metarig cases"; the legs are first shortened to 3% above the crotch, core.leg_tops)."""
     armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
     artist_ends = bs.world_ends(armature)
     for obj in [armature, *meshes]:
@@ -190,12 +190,13 @@ def test_a_metarig_in_one_click_then_its_generated_rig_weighted(empty_scene):
     for side in ("L", "R"):
         foot, heel = f"foot.{side}", f"heel.02.{side}"
         assert not np.allclose(ends[foot], start[foot])  # fitted
-        # the foot's similarity (minimal rotation, uniform scale) takes the heel's old ends to its new ones
+        # the foot's similarity (minimal rotation, uniform scale) takes the heel's old ends to its new ones, up to
+        # the legs' shortening to the crotch before the fit (core.leg_tops: a vertical squash, 3% here)
         old, new = start[foot][1] - start[foot][0], ends[foot][1] - ends[foot][0]
         scale = np.linalg.norm(new) / np.linalg.norm(old)
         for k in range(2):
             np.testing.assert_allclose(np.linalg.norm(ends[heel][k] - ends[foot][0]),
-                                       scale * np.linalg.norm(start[heel][k] - start[foot][0]), rtol=1e-5)
+                                       scale * np.linalg.norm(start[heel][k] - start[foot][0]), rtol=0.05)
 
     bs.select([metarig], metarig)
     assert bpy.ops.pose.rigify_generate() == {'FINISHED'}
@@ -319,3 +320,30 @@ def test_a_quadruped_metarig_is_aligned_first_and_its_legs_come_to_the_artists(e
     print(f"quadruped metarig legs: {100 * before:.2f}% -> {100 * after:.2f}% of the diagonal")
     assert any("quadruped metarig" in warning for warning in entry["warnings"]), entry["warnings"]
     assert after < 0.85 * before
+
+
+def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty_scene):
+    """The bundled human with its legs squashed to half their length, the metarig scaled to its height: the
+    metarig's hips then stand at the character's belly, and the centring keeps them there. Its thighs' heads are
+    lowered to 3% of the diagonal above the crotch before the fit (core.leg_tops), and the fitted hips end near the
+    squashed artist's (Quaternius's hips lie at the crotch); the report says so."""
+    armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
+    ends = bs.world_ends(armature)
+    floor = bs.world_vertices(meshes)[0][:, 2].min()
+    hips = np.mean([ends[side][0][2] for side in ("UpperLeg.L", "UpperLeg.R")])
+    for obj in [armature, *meshes]:
+        bpy.data.objects.remove(obj)
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN, legs=0.5)
+    low, high = bs.bbox(bs.world_vertices([body])[0])
+    diagonal = np.linalg.norm(high - low)
+    squashed = floor + 0.5 * (hips - floor)
+    start = bs.world_ends(metarig)
+    assert start["thigh.L"][0][2] - squashed > 0.08 * diagonal  # the metarig's hips start at the belly
+    bs.select([body, metarig], metarig)
+    assert bpy.ops.object.cvt_fit_armature() == {"FINISHED"}
+    ends = bs.world_ends(metarig)
+    for side in ("L", "R"):  # 3% above the crotch, which lies 1.4% above this artist's hips
+        assert abs(ends[f"thigh.{side}"][0][2] - squashed) < 0.05 * diagonal, side
+    V, T = bs.world_vertices([body])
+    points = np.array([end for name in ("thigh.L", "shin.L", "foot.L") for end in ends[name]])
+    assert (bs.winding_numbers(points, V, T) > 0.5).all()  # the legs in the legs

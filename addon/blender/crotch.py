@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""A Rigify metarig's legs shortened to the character's crotch (core.leg_tops), found by a ray straight up from
+below the meshes, between the thighs, through Blender's BVH tree over the soup."""
+
+import numpy as np
+from mathutils import Vector
+from mathutils.bvhtree import BVHTree
+
+from ..core.leg_tops import UP, lowered_to_crotch, thigh_heads
+from ..core.metarig import leg_bases
+
+
+def first_surface_above(soup, x, y):
+    """The height of the lowest surface of the soup straight above (x, y), or None where there is none."""
+    V = soup.face_vertices()
+    below = float(V[:, UP].min() - 0.01 * np.linalg.norm(V.max(0) - V.min(0)))
+    tree = BVHTree.FromPolygons(soup.V.tolist(), soup.T.tolist())
+    hit = tree.ray_cast(Vector((float(x), float(y), below)), Vector((0.0, 0.0, 1.0)))[0]
+    return None if hit is None else float(hit[UP])
+
+
+def legs_to_crotch(engine_bones, bones, soup):
+    """@param engine_bones fit_bones' bone list, placed (world space)
+    @param bones core.bones.ArmatureBones of a Rigify metarig
+    @return (the bone list, its legs shortened where they reached above the crotch; a note for the report, or None)"""
+    bases = leg_bases(bones)
+    if len(bases) != 2:
+        return engine_bones, None
+    middle = thigh_heads(engine_bones, bases).mean(axis=0)
+    V = soup.face_vertices()
+    diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
+    lowered, heights = lowered_to_crotch(engine_bones, bases, first_surface_above(soup, middle[0], middle[1]),
+                                         diagonal)
+    if heights is None:
+        return engine_bones, None
+    return lowered, (f"Rigify metarig: its legs were shortened to the crotch, the thighs' heads lowered from "
+                     f"{heights[0]:.4g} to {heights[1]:.4g}")

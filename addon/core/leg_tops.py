@@ -1,0 +1,55 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""A Rigify metarig's legs reach from its floor to the character's crotch.
+
+Scaled to a character's height, the metarig keeps a human's proportions, and the fit keeps them: where along the
+body the legs begin is what the cells' centroids do not say (docs/accuracy.md, "Metarig cases"). In a character
+with short legs and a big head or body (the Knight, the Goblin, the Aliens, the fruit) its hips then sat at the
+chest, 12-13% of the diagonal too high. So before the fit, where the metarig's thigh heads lie more than
+CROTCH_REACH above the crotch (the first surface straight above the floor between them), its bones are stretched
+along the vertical, piecewise linearly: the floor stays, the thigh heads go to CROTCH_REACH above the crotch, the
+top stays. Measured over the 33 humans of shared/data: mean J 5.25% -> 3.43% of the diagonal, the 11 of other
+proportions 11.9% -> 6.6%, the 22 of human proportions 1.95% -> 1.90%; worse for the three rigs whose artists put
+the hips above the metarig's own (the Animated Woman 1.40% -> 1.90%, the Zombies 1.72% -> 2.10%)."""
+
+import numpy as np
+
+# How far above the crotch a thigh's head may lie, as a fraction of the meshes' bbox diagonal. Rigify's metarig puts
+# it in the hip socket, Quaternius's artists at the crotch: 0, 1, 2, 3, 4 and 6% gave mean J 3.78, 3.54, 4.01, 3.43,
+# 3.60 and 3.93% over the 33 (5.25% without the rule); 3% holds the hips of human proportions about where they were.
+CROTCH_REACH = 0.03
+
+UP = 2  # world z
+
+
+def thigh_heads(bones, leg_bases):
+    """@param bones fit_bones' bone list (world space)
+    @param leg_bases the names of the bones that start a Rigify leg (core.metarig.leg_bases)
+    @return their heads, #legs by 3"""
+    by_name = {bone["name"]: bone for bone in bones}
+    return np.array([by_name[name]["head"] for name in leg_bases], dtype=np.float64)
+
+
+def lowered_to_crotch(bones, leg_bases, crotch, diagonal):
+    """@param crotch the height of the crotch (world z), or None where none was found
+    @return (the bones with every end's height remapped so that the thigh heads lie CROTCH_REACH * diagonal above
+            the crotch, the old and new heights of the thigh heads), or (bones, None) where they lie no higher"""
+    heights = np.array([[bone["head"][UP], bone["tail"][UP]] for bone in bones], dtype=np.float64)
+    hips = float(thigh_heads(bones, leg_bases)[:, UP].mean())
+    floor, top = float(heights.min()), float(heights.max())
+    if crotch is None:
+        return bones, None
+    target = crotch + CROTCH_REACH * diagonal
+    if not floor < target < hips < top:
+        return bones, None
+
+    def remapped(z):
+        if z <= hips:
+            return floor + (z - floor) * (target - floor) / (hips - floor)
+        return target + (z - hips) * (top - target) / (top - hips)
+
+    def moved(point):
+        point = [float(c) for c in point]
+        point[UP] = float(remapped(point[UP]))
+        return point
+
+    return [dict(bone, head=moved(bone["head"]), tail=moved(bone["tail"])) for bone in bones], (hips, target)

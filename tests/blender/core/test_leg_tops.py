@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""A metarig's legs shortened to the crotch: the vertical remap of core.leg_tops."""
+import numpy as np
+
+from addon_source import module
+
+leg_tops = module("core.leg_tops")
+metarig = module("core.metarig")
+bones_module = module("core.bones")
+
+
+def bone(name, head, tail):
+    return {"name": name, "parent": None, "head": list(head), "tail": list(tail)}
+
+
+def legs_and_spine():
+    """Feet at 0, thigh heads at 1, the head's top at 2 (world z)."""
+    return [bone("spine", (0, 0, 1), (0, 0, 2)), bone("thigh.L", (0.2, 0, 1), (0.2, 0, 0.5)),
+            bone("shin.L", (0.2, 0, 0.5), (0.2, 0, 0)), bone("thigh.R", (-0.2, 0, 1), (-0.2, 0, 0.5)),
+            bone("shin.R", (-0.2, 0, 0.5), (-0.2, 0, 0))]
+
+
+def test_thigh_heads_go_to_a_reach_above_the_crotch_the_floor_and_top_stay():
+    bones = legs_and_spine()
+    lowered, heights = leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=0.5, diagonal=2.0)
+    target = 0.5 + leg_tops.CROTCH_REACH * 2.0
+    assert heights == (1.0, target)
+    by_name = {b["name"]: b for b in lowered}
+    assert by_name["thigh.L"]["head"] == [0.2, 0, target] and by_name["spine"]["head"] == [0, 0, target]
+    assert by_name["shin.R"]["tail"] == [-0.2, 0, 0] and by_name["spine"]["tail"] == [0, 0, 2]
+    # piecewise linear: the knee halfway down the legs stays halfway
+    assert np.isclose(by_name["shin.L"]["head"][2], target / 2)
+    assert by_name["thigh.L"]["head"][:2] == [0.2, 0]  # only heights change
+    assert bones[1]["head"] == [0.2, 0, 1]  # the caller's list is not changed
+
+
+def test_legs_that_reach_no_higher_or_no_crotch_stay():
+    bones = legs_and_spine()
+    assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=0.98, diagonal=2.0) == (bones, None)
+    assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=None, diagonal=2.0) == (bones, None)
+    assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=-0.5, diagonal=2.0) == (bones, None)
+
+
+def test_the_legs_are_the_bones_that_start_a_rigify_leg():
+    names = ["spine", "thigh.L", "shin.L", "thigh.R"]
+    armature = bones_module.ArmatureBones(
+        names=names, parents=[None, "spine", "thigh.L", "spine"], heads=np.zeros((4, 3)), tails=np.ones((4, 3)),
+        connected=[False, False, True, False], deform=[True] * 4, selected=[True] * 4, matrix=np.eye(4),
+        rigify_types={"spine": "spines.basic_spine", "thigh.L": "limbs.leg", "thigh.R": "limbs.leg"})
+    assert metarig.leg_bases(armature) == ["thigh.L", "thigh.R"]

@@ -7,16 +7,22 @@ with short legs and a big head or body (the Knight, the Goblin, the Aliens, the 
 chest, 12-13% of the diagonal too high. So before the fit, where the metarig's thigh heads lie more than
 CROTCH_REACH above the crotch (the first surface straight above the floor between them), its bones are stretched
 along the vertical, piecewise linearly: the floor stays, the thigh heads go to CROTCH_REACH above the crotch, the
-top stays. Measured over the 33 humans of shared/data: mean J 5.25% -> 3.43% of the diagonal, the 11 of other
-proportions 11.9% -> 6.6%, the 22 of human proportions 1.95% -> 1.90%; worse for the three rigs whose artists put
+top stays. Measured over the 33 humans of shared/data: mean J 5.25% -> 3.55% of the diagonal, the 11 of other
+proportions 11.9% -> 6.9%, the 22 of human proportions 1.95% -> 1.90%; worse for the three rigs whose artists put
 the hips above the metarig's own (the Animated Woman 1.40% -> 1.90%, the Zombies 1.72% -> 2.10%)."""
 
 import numpy as np
 
 # How far above the crotch a thigh's head may lie, as a fraction of the meshes' bbox diagonal. Rigify's metarig puts
 # it in the hip socket, Quaternius's artists at the crotch: 0, 1, 2, 3, 4 and 6% gave mean J 3.78, 3.54, 4.01, 3.43,
-# 3.60 and 3.93% over the 33 (5.25% without the rule); 3% holds the hips of human proportions about where they were.
+# 3.60 and 3.93% over the 33 (before LOWEST_CROTCH; 5.25% without the rule); 3% holds the hips of human proportions
+# about where they were.
 CROTCH_REACH = 0.03
+
+# The lowest a crotch may lie, as a share of the thigh heads' height above the metarig's floor. A surface lower down
+# between the legs is not the crotch: the hem of a robe closed at the bottom, a tail. The crotches found in the 33
+# lie at 40-90% of that height, the Banana's at 15% (the ray meets its curled body below its legs).
+LOWEST_CROTCH = 0.35
 
 UP = 2  # world z
 
@@ -39,7 +45,7 @@ def lowered_to_crotch(bones, leg_bases, crotch, diagonal):
     if crotch is None:
         return bones, None
     target = crotch + CROTCH_REACH * diagonal
-    if not floor < target < hips < top:
+    if not (floor + LOWEST_CROTCH * (hips - floor) < crotch and target < hips < top):
         return bones, None
 
     def remapped(z):

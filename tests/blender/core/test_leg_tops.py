@@ -39,6 +39,9 @@ def test_legs_that_reach_no_higher_or_no_crotch_stay():
     assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=0.98, diagonal=2.0) == (bones, None)
     assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=None, diagonal=2.0) == (bones, None)
     assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=-0.5, diagonal=2.0) == (bones, None)
+    # a surface lower down between the legs (a robe's closed hem) is no crotch
+    low = leg_tops.LOWEST_CROTCH * 0.9
+    assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=low, diagonal=2.0) == (bones, None)
 
 
 def test_the_legs_are_the_bones_that_start_a_rigify_leg():

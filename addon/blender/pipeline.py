@@ -71,7 +71,8 @@ def prepare(context, armature, meshes, options):
                                 faces_across)
     engine_bones = placed_bones(placement)
     notes += [placement.note] if placement.note else []
-    if options.move_bones and bones.is_metarig():
+    if options.move_bones and bones.is_metarig() and not any(bone["fixed"] for bone in engine_bones):
+        # (bones kept where they are, Selected Bones' others, are not stretched either)
         engine_bones, note = legs_to_crotch(engine_bones, bones, soup)
         notes += [note] if note else []
     notes += other_armature_notes(armature, meshes) if options.bind else []

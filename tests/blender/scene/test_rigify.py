@@ -347,3 +347,17 @@ def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty
     V, T = bs.world_vertices([body])
     points = np.array([end for name in ("thigh.L", "shin.L", "foot.L") for end in ends[name]])
     assert (bs.winding_numbers(points, V, T) > 0.5).all()  # the legs in the legs
+
+
+def test_a_metarigs_bones_not_selected_are_not_stretched_to_the_crotch(empty_scene):
+    """Selected Bones keeps the other bones where they are: the legs' rule, which stretches the whole metarig along
+    the vertical, is not applied then."""
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN, legs=0.5)
+    for bone in metarig.data.bones:
+        bone.select = bone.name.startswith(("upper_arm", "forearm", "hand"))
+    start = bs.world_ends(metarig)
+    bs.select([body, metarig], metarig)
+    assert bpy.ops.object.cvt_fit_armature(bones='SELECTED') == {"FINISHED"}
+    ends = bs.world_ends(metarig)
+    for name in ("thigh.L", "shin.R", "spine", "spine.004"):
+        np.testing.assert_allclose(ends[name], start[name], atol=1e-5, err_msg=name)

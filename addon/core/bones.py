@@ -91,7 +91,7 @@ class ArmatureBones:
         (left out, its neighbours let the Chick's shin's cells take the whole body: it left the leg) and every
         vertex's weights add up to one (their groups kept their old weights: 1.2-2.0)."""
         if which == "SELECTED":
-            return [not selected for selected in self.selected]
+            return [fit and not selected for fit, selected in zip(self.fit_flags(which), self.selected)]
         return [False] * len(self.names)
 
     def engine_bones(self, which):

@@ -35,6 +35,17 @@ def thigh_heads(bones, leg_bases):
     return np.array([by_name[name]["head"] for name in leg_bases], dtype=np.float64)
 
 
+def legs_stand(bones, leg_bases):
+    """Each thigh points mostly down (its drop more than half its length): the metarig stands upright, so that the
+    world's vertical runs along its legs (a metarig lying on its back, or turned upside down, is left as it is)."""
+    by_name = {bone["name"]: bone for bone in bones}
+    for name in leg_bases:
+        head, tail = (np.asarray(by_name[name][end], dtype=np.float64) for end in ("head", "tail"))
+        if not head[UP] - tail[UP] > 0.5 * np.linalg.norm(tail - head):
+            return False
+    return True
+
+
 def lowered_to_crotch(bones, leg_bases, crotch, diagonal):
     """@param crotch the height of the crotch (world z), or None where none was found
     @return (the bones with every end's height remapped so that the thigh heads lie CROTCH_REACH * diagonal above
@@ -42,7 +53,7 @@ def lowered_to_crotch(bones, leg_bases, crotch, diagonal):
     heights = np.array([[bone["head"][UP], bone["tail"][UP]] for bone in bones], dtype=np.float64)
     hips = float(thigh_heads(bones, leg_bases)[:, UP].mean())
     floor, top = float(heights.min()), float(heights.max())
-    if crotch is None:
+    if crotch is None or not legs_stand(bones, leg_bases):
         return bones, None
     target = crotch + CROTCH_REACH * diagonal
     if not (floor + LOWEST_CROTCH * (hips - floor) < crotch and target < hips < top):

@@ -39,6 +39,9 @@ def test_legs_that_reach_no_higher_or_no_crotch_stay():
     assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=0.98, diagonal=2.0) == (bones, None)
     assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=None, diagonal=2.0) == (bones, None)
     assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=-0.5, diagonal=2.0) == (bones, None)
+    spread = [dict(b, tail=[3 * b["tail"][0], 0, 1]) if b["name"].startswith("thigh") else b for b in bones]
+    assert leg_tops.lowered_to_crotch(spread, ["thigh.L", "thigh.R"], crotch=0.5, diagonal=2.0) == (spread, None)
+    assert leg_tops.legs_stand(bones, ["thigh.L", "thigh.R"]) and not leg_tops.legs_stand(spread, ["thigh.L"])
     # a surface lower down between the legs (a robe's closed hem) is no crotch
     low = leg_tops.LOWEST_CROTCH * 0.9
     assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=low, diagonal=2.0) == (bones, None)

@@ -19,6 +19,19 @@ def first_surface_above(soup, x, y):
     return None if hit is None else float(hit[UP])
 
 
+def between_the_legs(heads, V):
+    """Where the ray goes up: between the two thigh heads front to back, and in the middle of the meshes from left to
+    right (the metarig placed 1.5% of the diagonal to one side had its ray meet the inner thigh). Horizontal only."""
+    middle = heads.mean(axis=0)
+    left = heads[0] - heads[1]
+    left[UP] = 0
+    if not np.linalg.norm(left) > 0:
+        return middle
+    left /= np.linalg.norm(left)
+    along = V @ left
+    return middle + (0.5 * (along.min() + along.max()) - middle @ left) * left
+
+
 def legs_to_crotch(engine_bones, bones, soup):
     """@param engine_bones fit_bones' bone list, placed (world space)
     @param bones core.bones.ArmatureBones of a Rigify metarig
@@ -26,9 +39,9 @@ def legs_to_crotch(engine_bones, bones, soup):
     bases = leg_bases(bones)
     if len(bases) != 2:
         return engine_bones, None
-    middle = thigh_heads(engine_bones, bases).mean(axis=0)
     V = soup.face_vertices()
     diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
+    middle = between_the_legs(thigh_heads(engine_bones, bases), V)
     lowered, heights = lowered_to_crotch(engine_bones, bases, first_surface_above(soup, middle[0], middle[1]),
                                          diagonal)
     if heights is None:

@@ -322,11 +322,13 @@ def test_a_quadruped_metarig_is_aligned_first_and_its_legs_come_to_the_artists(e
     assert after < 0.85 * before
 
 
-def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty_scene):
+@pytest.mark.parametrize("aside", [0.0, 0.03])
+def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty_scene, aside):
     """The bundled human with its legs squashed to half their length, the metarig scaled to its height: the
     metarig's hips then stand at the character's belly, and the centring keeps them there. Its thighs' heads are
     lowered to 3% of the diagonal above the crotch before the fit (core.leg_tops), and the fitted hips end near the
-    squashed artist's (Quaternius's hips lie at the crotch); the report says so."""
+    squashed artist's (Quaternius's hips lie at the crotch). The same with the metarig placed 3% of the diagonal to
+    one side (the ray between its thighs met the inner thigh there, and missed further out)."""
     armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
     ends = bs.world_ends(armature)
     floor = bs.world_vertices(meshes)[0][:, 2].min()
@@ -337,6 +339,8 @@ def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty
     low, high = bs.bbox(bs.world_vertices([body])[0])
     diagonal = np.linalg.norm(high - low)
     squashed = floor + 0.5 * (hips - floor)
+    metarig.location.x += aside * diagonal
+    bpy.context.view_layer.update()
     start = bs.world_ends(metarig)
     assert start["thigh.L"][0][2] - squashed > 0.08 * diagonal  # the metarig's hips start at the belly
     bs.select([body, metarig], metarig)

@@ -292,15 +292,35 @@ struct Similarity {
   Vec3 apply(const Vec3& p) const { return new_head + scale * (rotation * (p - old_head)); }
 };
 
+// How much more than the rig as a whole a follower may grow or shrink with its carrier. A carrier far shorter than
+// its part of the body grows many times over in the fit, and its followers with it: a 1e-4 long bone of the Chick,
+// selected alone, took its `_end` leaf from 1.45 units to 33 (the Chick is 5 across). Fits change bones' lengths by
+// far less than twice the rig's own change.
+constexpr double kFollowerScaleLimit = 2;
+
+// The fitted bones' summed length after the fit over before: how the rig as a whole grew.
+double rig_scale(const SkeletonGraph& graph, const Points& fitted_joints) {
+  double before = 0, after = 0;
+  for (int b : graph.fitted_bones) {
+    const int head = graph.bone_head_joint[b], tail = graph.bone_tail_joint[b];
+    before += (graph.joints.row(tail) - graph.joints.row(head)).norm();
+    after += (fitted_joints.row(tail) - fitted_joints.row(head)).norm();
+  }
+  return before > 0 && after > 0 ? after / before : 1;
+}
+
 // The old bone has length > tol (it was fitted); a new bone of zero length collapses its followers onto its head
-// without turning them.
-Similarity similarity_of_change(const Vec3& old_head, const Vec3& old_tail, const Vec3& new_head,
-                                const Vec3& new_tail) {
+// without turning them. The scale stays within kFollowerScaleLimit of the rig's; the map then turns and scales about
+// the end the followers hang from (`at_tail`: a child's, at its carrier's tail; else a spanning link's first end),
+// which stays theirs either way (unclamped, every point of the bone's line maps alike).
+Similarity similarity_of_change(const Vec3& old_head, const Vec3& old_tail, const Vec3& new_head, const Vec3& new_tail,
+                                double rig, bool at_tail) {
   Similarity s;
-  s.old_head = old_head;
-  s.new_head = new_head;
+  s.old_head = at_tail ? old_tail : old_head;
+  s.new_head = at_tail ? new_tail : new_head;
   const Vec3 old_direction = old_tail - old_head, new_direction = new_tail - new_head;
   s.scale = new_direction.norm() / old_direction.norm();
+  if (s.scale > 0) s.scale = std::clamp(s.scale, rig / kFollowerScaleLimit, rig * kFollowerScaleLimit);
   if (new_direction.norm() > 0) s.rotation = minimal_rotation(old_direction.normalized(), new_direction.normalized());
   return s;
 }
@@ -396,6 +416,7 @@ std::vector<std::pair<Vec3, Vec3>> graph_to_bones(const std::vector<Bone>& bones
                                                   const Points& fitted_joints) {
   check_graph_matches(bones, graph, fitted_joints);
   const auto joint = [](const Points& P, int j) -> Vec3 { return P.row(j).transpose(); };
+  const double rig = rig_scale(graph, fitted_joints);
   std::vector<std::pair<Vec3, Vec3>> ends(bones.size());
   for (std::size_t b = 0; b < bones.size(); ++b) {
     const int head = graph.bone_head_joint[b], tail = graph.bone_tail_joint[b];
@@ -405,7 +426,7 @@ std::vector<std::pair<Vec3, Vec3>> graph_to_bones(const std::vector<Bone>& bones
     }
     if (const auto [from, to] = graph.spanning_link[b]; from >= 0) {
       const Similarity s = similarity_of_change(joint(graph.joints, from), joint(graph.joints, to),
-                                                joint(fitted_joints, from), joint(fitted_joints, to));
+                                                joint(fitted_joints, from), joint(fitted_joints, to), rig, false);
       ends[b] = {s.apply(bones[b].head), s.apply(bones[b].tail)};
       continue;
     }
@@ -417,7 +438,7 @@ std::vector<std::pair<Vec3, Vec3>> graph_to_bones(const std::vector<Bone>& bones
     // The carrier's old ends are its graph joints (not its raw ends), so unchanged joints leave followers put.
     const int a_head = graph.bone_head_joint[a], a_tail = graph.bone_tail_joint[a];
     const Similarity s = similarity_of_change(joint(graph.joints, a_head), joint(graph.joints, a_tail),
-                                              joint(fitted_joints, a_head), joint(fitted_joints, a_tail));
+                                              joint(fitted_joints, a_head), joint(fitted_joints, a_tail), rig, true);
     ends[b] = {s.apply(bones[b].head), s.apply(bones[b].tail)};
   }
   return ends;

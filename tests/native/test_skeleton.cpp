@@ -368,6 +368,27 @@ TEST(graph_to_bones, collapsed_ancestor_gives_no_nan) {
   EXPECT_EQ(ends[1].second, Vec3(0, 0, 0));
 }
 
+// A carrier far shorter than its part of the body grows many times over; its follower grows no more than twice as
+// much as the rig (the Chick's 1e-4 bone, selected alone, had taken its leaf from 1.45 units to 33).
+TEST(graph_to_bones, a_tiny_carriers_growth_is_not_carried_whole) {
+  std::vector<Bone> bones = {
+      bone("Spine", "", {0, 0, 0}, {0, 0, 1}), bone("Chest", "Spine", {0, 0, 1}, {0, 0, 2}, true),
+      bone("Tiny", "Chest", {0, 0, 2}, {0, 0, 2.001}, true), bone("Leaf", "Tiny", {0, 0, 2.001}, {0, 0, 3.001}, true)};
+  bones[3].fit = false;
+  const SkeletonGraph g = skeleton_to_graph(bones);
+  Points X = g.joints;
+  X.row(g.bone_tail_joint[2]) << 0, 0, 3;  // the tiny bone grows a thousandfold; the rig by (1 + 1 + 1) / 2.001
+  const auto ends = graph_to_bones(bones, g, X);
+  const double rig = 3 / 2.001;
+  EXPECT_NEAR((ends[3].second - ends[3].first).norm(), 2 * rig, 1e-9);
+  EXPECT_EQ(ends[3].first, Vec3(0, 0, 3));
+  EXPECT_NEAR(ends[3].second.z(), 3 + 2 * rig, 1e-9);  // its direction kept
+  // a change within the limit is carried whole
+  X.row(g.bone_tail_joint[2]) << 0, 0, 2.0015;
+  const auto small = graph_to_bones(bones, g, X);
+  EXPECT_NEAR((small[3].second - small[3].first).norm(), 1.5, 1e-9);
+}
+
 TEST(graph_to_bones, bones_without_fitted_ancestor_stay) {
   std::vector<Bone> bones = {bone("IKTarget", "", {3, 3, 0}, {3, 3, 1}),
                              bone("IKPole", "IKTarget", {4, 3, 0}, {4, 3, 1}), bone("Spine", "", {0, 0, 0}, {0, 0, 1})};

@@ -53,11 +53,15 @@ def why_hidden(view_layer, obj):
     return "in a hidden collection"
 
 
+# A world transform that shrinks one direction to less than this share of another flattens what it holds: a mesh
+# scaled 1e-4 along one axis was fitted as if it had a volume, and its bones spread twice its width.
+FLAT_SCALE = 1e-3
+
+
 def flattened(obj):
-    """The object's world transform has no volume (a scale of 0 along some axis): its contents have no size."""
-    linear = np.array(obj.matrix_world, dtype=np.float64)[:3, :3]
-    size = np.abs(linear).max()
-    return not size > 0 or abs(np.linalg.det(linear)) <= 1e-12 * size ** 3
+    """The object's world transform (nearly) flattens it: scaled to (nearly) 0 along some direction."""
+    stretches = np.linalg.svd(np.array(obj.matrix_world, dtype=np.float64)[:3, :3], compute_uv=False)
+    return not stretches[-1] > FLAT_SCALE * stretches[0]
 
 
 def check_editable(armature, meshes, options):
@@ -82,8 +86,8 @@ def check_editable(armature, meshes, options):
     for obj in [armature, *meshes]:
         if flattened(obj):
             scale = ", ".join(f"{s:g}" for s in obj.matrix_world.to_scale())
-            raise FitError(f"'{obj.name}' is scaled to nothing in the world (scale {scale}): give it (and its "
-                           "parents) a non-zero scale")
+            raise FitError(f"'{obj.name}' is scaled flat in the world (scale {scale}): give it (and its parents) a "
+                           "scale that is not (nearly) zero along any axis")
     for obj in [armature, *meshes]:
         # The fit writes in object mode. ModeGuard leaves the active object's mode; another object still in edit
         # mode (several can be) would refuse its vertex groups after the bones were written, and the put-back too.

@@ -165,10 +165,12 @@ def test_an_armature_out_of_view_is_named_so(chick, addon):
 
 
 @pytest.mark.parametrize("which", ["armature", "mesh"])
-def test_an_object_scaled_to_nothing(chick, which):
+def test_an_object_scaled_flat(chick, which):
     """An armature at scale 0 was said to have 'bones of zero length'."""
     armature, meshes = chick
-    (armature if which == "armature" else meshes[0]).scale[1] = 0
-    bpy.context.view_layer.update()
-    name = armature.name if which == "armature" else meshes[0].name
-    fails_unchanged(armature, meshes, f"'{name}' is scaled to nothing in the world \\(scale [0-9.]+, 0, [0-9.]+\\)")
+    for flat in (0, 1e-4):  # 1e-4 was fitted as if the mesh had a volume
+        (armature if which == "armature" else meshes[0]).scale[1] = flat
+        bpy.context.view_layer.update()
+        name = armature.name if which == "armature" else meshes[0].name
+        fails_unchanged(armature, meshes,
+                        f"'{name}' is scaled flat in the world \\(scale [0-9.]+, [0-9.e-]+, [0-9.]+\\)")

@@ -157,11 +157,22 @@ def rigify_types(armature):
 
 
 def bone_selected(armature, bone):
+    """Selected and shown: a bone the user cannot see is not one they chose (Blender's own tools skip it too)."""
     # Blender 5 keeps the selection on pose bones; before it, on bones.
     pose_bone = armature.pose.bones.get(bone.name) if armature.pose else None
     if pose_bone is not None and hasattr(pose_bone, "select"):
-        return pose_bone.select
-    return bone.select
+        return pose_bone.select and bone_shown(armature, bone)
+    return bone.select and bone_shown(armature, bone)
+
+
+def bone_shown(armature, bone):
+    """Not hidden, and on a shown layer (Blender 3) or in a shown bone collection, or in none (Blender 4 on)."""
+    if bone.hide:
+        return False
+    if hasattr(bone, "layers"):
+        return any(own and shown for own, shown in zip(bone.layers, armature.data.layers))
+    collections = getattr(bone, "collections", ())
+    return not len(collections) or any(collection.is_visible for collection in collections)
 
 
 @contextmanager

@@ -174,3 +174,18 @@ def test_an_object_scaled_flat(chick, which):
         name = armature.name if which == "armature" else meshes[0].name
         fails_unchanged(armature, meshes,
                         f"'{name}' is scaled flat in the world \\(scale [0-9.]+, [0-9.e-]+, [0-9.]+\\)")
+
+
+def test_a_selected_bone_out_of_sight_is_not_chosen(chick):
+    """A bone selected but hidden (or on a hidden bone layer) is not the user's choice: Selected Bones had moved it."""
+    armature, meshes = chick
+    for bone in armature.data.bones:
+        bone.select = bone.select_head = bone.select_tail = bone.name == "Bone.004"
+    armature.data.bones["Bone.004"].hide = True
+    fails_unchanged(armature, meshes, "no bones to fit", bones='SELECTED')
+    bone = armature.data.bones["Bone.004"]
+    bone.hide = False
+    if hasattr(bone, "layers"):  # Blender 3's bone layers
+        bone.layers = [k == 1 for k in range(32)]
+        armature.data.layers = [k == 0 for k in range(32)]
+        fails_unchanged(armature, meshes, "no bones to fit", bones='SELECTED')

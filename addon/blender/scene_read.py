@@ -98,8 +98,9 @@ def check_editable(armature, meshes, options):
         if obj.type != 'MESH':
             raise FitError(f"'{obj.name}' is not a mesh")
         if options.write_groups and linked(obj):
-            raise FitError(f"mesh '{obj.name}' is linked from a library and cannot be given vertex groups (make it "
-                           "local, or fit with Vertex Groups off)")
+            what = "a library override whose mesh data is linked" if obj.override_library else "linked from a library"
+            raise FitError(f"mesh '{obj.name}' is {what} and cannot be given vertex groups (make it local, or fit "
+                           "with Vertex Groups off)")
         if options.bind and obj.library is not None:
             raise FitError(f"mesh '{obj.name}' is linked from a library and cannot be bound (make it local, or fit "
                            "with Bind off)")

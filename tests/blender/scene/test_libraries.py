@@ -74,3 +74,12 @@ def test_a_library_override_armature_is_weighted_to_but_not_moved(library, addon
         addon.blender.pipeline.fit(bpy.context, armature, [mesh], addon.core.options.FitOptions())
     addon.blender.pipeline.fit(bpy.context, armature, [mesh], addon.core.options.FitOptions(move_bones=False))
     bs.assert_blended(bs.group_memberships(mesh))
+
+
+def test_a_library_override_mesh_is_named_so(library, addon):
+    path, armature_name, mesh_name = library
+    armature, mesh = bring(path, armature_name, link=False), bring(path, mesh_name, link=True)
+    mesh = mesh.override_create(remap_local_usages=True)
+    bs.select([mesh, armature], armature)
+    with pytest.raises(addon.core.errors.FitError, match="is a library override whose mesh data is linked"):
+        addon.blender.pipeline.fit(bpy.context, armature, [mesh], addon.core.options.FitOptions(move_bones=False))

@@ -62,6 +62,11 @@ def world_triangles(part):
     return triangles
 
 
+# Blender stores an infinite coordinate as the largest float32 (3.4e38); a vertex there is no part of a character.
+# (One made the soup's box so large that the whole body was "no volume".)
+BLENDER_INFINITY = 1e38
+
+
 def build_soup(parts):
     """Concatenate the parts. Vertices that only carry labels (own_vertices of parts whose modifiers changed the
     vertex count) go after all triangle vertices, referenced by no triangle.
@@ -77,6 +82,10 @@ def build_soup(parts):
         vertices = transform_points(part.matrix, part.vertices)
         if not np.isfinite(vertices).all():
             raise FitError(f"mesh '{part.name}' has vertices that are not finite numbers")
+        if (np.abs(part.vertices) >= BLENDER_INFINITY).any():
+            index = int(np.argwhere(np.abs(part.vertices) >= BLENDER_INFINITY)[0][0])
+            raise FitError(f"mesh '{part.name}': vertex {index} is at {np.abs(part.vertices[index]).max():.3g}, "
+                           "Blender's stand-in for an infinite coordinate: move or delete it")
         blocks.append(vertices)
         triangle_blocks.append(world_triangles(part) + offset)
         offset += len(vertices)

@@ -8,6 +8,7 @@
 #include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "graphcvt/hole_filling.h"
 #include "graphcvt/soup_tree.h"
@@ -48,6 +49,35 @@ std::pair<Vec3, Vec3> soup_bounding_box(const Points& V, const Triangles& T) {
   return {lo, hi};
 }
 
+namespace {
+
+// For a soup that encloses no volume: the one vertex of its triangles far beyond all the others, named, where there
+// is one (Blender stores an infinite coordinate as 3.4e38, and one stray vertex at 1e30 made the soup's box so large
+// that a whole body was "no volume"); else empty.
+std::string stray_vertex_note(const Points& V, const Triangles& T) {
+  std::vector<Eigen::Index> used(T.data(), T.data() + T.size());
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  Vec3 middle;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::vector<double> values;
+    for (Eigen::Index i : used) values.push_back(V(i, axis));
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    middle[axis] = values[values.size() / 2];
+  }
+  std::vector<double> distances;
+  for (Eigen::Index i : used) distances.push_back((V.row(i).transpose() - middle).norm());
+  const auto farthest = std::max_element(distances.begin(), distances.end());
+  std::vector<double> sorted = distances;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double typical = sorted[sorted.size() / 2];
+  if (!(*farthest > 1000 * typical && typical > 0)) return "";
+  return "; vertex " + std::to_string(used[farthest - distances.begin()]) +
+         " lies over 1000 times as far from the middle of the others as most of them: a stray vertex?";
+}
+
+}  // namespace
+
 Domain prepare_domain(const Points& V, const Triangles& soup, bool with_tree) {
   validate_soup(V, soup);
   Domain domain;
@@ -67,7 +97,8 @@ Domain prepare_domain(const Points& V, const Triangles& soup, bool with_tree) {
     std::snprintf(text, sizeof text, "%.3g", volume / (diagonal * diagonal * diagonal));
     throw std::invalid_argument("mesh encloses no volume (signed volume " + std::string(text) +
                                 " of its bounding box's diagonal cubed; at least 1e-09 is needed): it must be a "
-                                "closed surface, or a soup of closed pieces not far apart");
+                                "closed surface, or a soup of closed pieces not far apart" +
+                                stray_vertex_note(V, soup));
   }
   domain.flipped = volume < 0;
   domain.volume = std::abs(volume);

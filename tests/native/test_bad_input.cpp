@@ -68,6 +68,12 @@ TEST(bad_input, mesh_without_volume) {
   const Mesh apart = merged(box(Vec3(0, 0, 0), Vec3(1, 1, 1)), box(Vec3(1e9, 0, 0), Vec3(1e9 + 1, 1, 1)));
   EXPECT_THAT(fit_error(apart, c.X, c.E), HasSubstr("no volume (signed volume 2e-27 of its bounding box's diagonal "
                                                     "cubed; at least 1e-09 is needed)"));
+  EXPECT_THAT(fit_error(apart, c.X, c.E), Not(HasSubstr("stray")));  // half the vertices are far off: no one stray
+  // One corner of a tessellated box at 1e30 (Blender's stand-in for infinity is 3.4e38): named.
+  Mesh stray = tessellated_box(Vec3(0, 0, 0), Vec3(1, 1, 1), 4);
+  stray.V(7, 0) = 1e30;
+  EXPECT_THAT(fit_error(stray, c.X, c.E), HasSubstr("; vertex 7 lies over 1000 times as far from the middle of the "
+                                                    "others as most of them: a stray vertex?"));
 }
 
 TEST(bad_input, non_finite_coordinates) {

@@ -76,6 +76,16 @@ def test_non_finite_vertices_are_named():
         soup.build_soup([soup.MeshPart("Bad", bad, TETRA_T, np.eye(4))])
 
 
+def test_a_vertex_at_blenders_stand_in_for_infinity_is_named():
+    bad = TETRA_V.astype(np.float64).copy()
+    bad[3, 0] = np.finfo(np.float32).max  # how Blender stores an infinite coordinate
+    with pytest.raises(errors.FitError,
+                       match="mesh 'Bad': vertex 3 is at 3.4e\\+38, Blender's stand-in for an infinite"):
+        soup.build_soup([soup.MeshPart("Bad", bad, TETRA_T, np.eye(4))])
+    bad[3, 0] = 1e30  # far, but a number: left to the engine, which names a stray vertex
+    soup.build_soup([soup.MeshPart("Bad", bad, TETRA_T, np.eye(4))])
+
+
 def test_the_face_vertices_leave_out_a_vertex_in_no_face():
     V = np.vstack([TETRA_V, [[1e6, 1e6, 1e6]]])  # a loose vertex, as Blender meshes keep them
     s = soup.build_soup([soup.MeshPart("a", V, TETRA_T, translate(0, 0, 0))])

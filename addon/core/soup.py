@@ -82,10 +82,12 @@ def build_soup(parts):
         vertices = transform_points(part.matrix, part.vertices)
         if not np.isfinite(vertices).all():
             raise FitError(f"mesh '{part.name}' has vertices that are not finite numbers")
-        if (np.abs(part.vertices) >= BLENDER_INFINITY).any():
-            index = int(np.argwhere(np.abs(part.vertices) >= BLENDER_INFINITY)[0][0])
-            raise FitError(f"mesh '{part.name}': vertex {index} is at {np.abs(part.vertices[index]).max():.3g}, "
-                           "Blender's stand-in for an infinite coordinate: move or delete it")
+        in_faces = np.unique(np.asarray(part.triangles, dtype=np.int64))  # a loose vertex is no part of the surface
+        far = in_faces[(np.abs(np.asarray(part.vertices)[in_faces]) >= BLENDER_INFINITY).any(axis=1)]
+        if len(far):
+            raise FitError(f"mesh '{part.name}': vertex {int(far[0])} is at "
+                           f"{np.abs(np.asarray(part.vertices)[far[0]]).max():.3g}, Blender's stand-in for an infinite "
+                           "coordinate: move or delete it")
         blocks.append(vertices)
         triangle_blocks.append(world_triangles(part) + offset)
         offset += len(vertices)

@@ -84,6 +84,8 @@ def test_a_vertex_at_blenders_stand_in_for_infinity_is_named():
         soup.build_soup([soup.MeshPart("Bad", bad, TETRA_T, np.eye(4))])
     bad[3, 0] = 1e30  # far, but a number: left to the engine, which names a stray vertex
     soup.build_soup([soup.MeshPart("Bad", bad, TETRA_T, np.eye(4))])
+    loose = np.vstack([TETRA_V, [[np.finfo(np.float32).max, 0, 0]]])  # in no face: no part of the surface
+    soup.build_soup([soup.MeshPart("Loose", loose, TETRA_T, np.eye(4))])
 
 
 def test_the_face_vertices_leave_out_a_vertex_in_no_face():

@@ -156,8 +156,11 @@ def main(argv):
 
     arguments = parse_arguments(argv)
     for flag, path in (("--output", arguments.output), ("--report", arguments.report)):
-        if path is not None and path.is_dir():  # Blender would move the directory aside and save under its name
-            raise ArgumentError(f"{flag} {path} is a directory: name a file")
+        try:
+            if path is not None and path.is_dir():  # Blender would move the directory aside and save under its name
+                raise ArgumentError(f"{flag} {path} is a directory: name a file")
+        except OSError as error:  # "[Errno 36] File name too long: '...'" named no flag
+            raise ArgumentError(f"{flag} {path}: {error.strerror}") from None
     package = load_package()
     pipeline = import_module(".blender.pipeline", package.__name__)
     options_module = import_module(".core.options", package.__name__)
@@ -186,7 +189,11 @@ def main(argv):
                 arguments.output.parent.mkdir(parents=True, exist_ok=True)
             except OSError as error:
                 raise RuntimeError(f"--output {arguments.output}: {error.strerror}") from None
-            bpy.ops.wm.save_as_mainfile(filepath=str(arguments.output.resolve()), check_existing=False)
+            try:
+                bpy.ops.wm.save_as_mainfile(filepath=str(arguments.output.resolve()), check_existing=False)
+            except RuntimeError as error:  # Blender's own words: "Error: Cannot open file ...@ for writing: ..."
+                reason = str(error).strip().removeprefix("Error:").strip().splitlines()[0]
+                raise RuntimeError(f"--output {arguments.output}: Blender could not save it ({reason})") from None
         if report is not None:
             report.write(json.dumps({"file": source, "blender": bpy.app.version_string,
                                      "addon_version": ".".join(map(str, package.bl_info["version"])),

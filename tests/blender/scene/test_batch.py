@@ -143,3 +143,19 @@ def test_a_report_that_cannot_be_written_leaves_nothing_saved(chick_file, tmp_pa
     error, = our_errors(completed)
     assert f"--report {blocked / 'report.json'}:" in error
     assert not (tmp_path / "never.blend").exists()
+
+
+def test_a_file_blender_cannot_save_is_named_in_one_line(chick_file, tmp_path):
+    """A name too long for the file system gave "[Errno 36] File name too long: '...'", naming no flag; Blender's own
+    save error ("Error: Cannot open file ...@ for writing") came after ours, which did not say which path failed."""
+    blend, _ = chick_file
+    output = tmp_path / ("x" * 300 + ".blend")
+    completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", "--output", output)
+    assert completed.returncode == 2
+    assert our_errors(completed) == [f"batch.py: error: --output {output}: File name too long"]
+    unwritable = Path("/proc") / "fitted.blend"  # no file can be made there, not even by root
+    completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", "--output", unwritable)
+    assert completed.returncode == 1
+    error, = our_errors(completed)
+    assert error.startswith(f"batch.py: error: --output {unwritable}: Blender could not save it (") and \
+        "Cannot open file" in error, error

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,6 +61,43 @@ void check_corner_counts(const std::string& path, const std::vector<Polygon>& po
     if (polygons[f].size() < 3)
       throw mesh_error(path, "polygon " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) +
                                  " corners (a face needs at least 3)");
+}
+
+// A whole OBJ face corner: an index, optionally with texture and normal indices (1, 1/2, 1//3, 1/2/3), each
+// optionally negative, within an int.
+bool is_face_corner(const std::string& token) {
+  std::size_t start = 0;
+  for (int part = 0; part < 3 && start <= token.size(); ++part) {
+    const std::size_t end = std::min(token.find('/', start), token.size());
+    const std::string number = token.substr(start, end - start);
+    if (number.empty() && (part == 0 || end == token.size())) return false;
+    if (!number.empty()) {  // the texture index may be left out between two slashes (1//3)
+      const std::size_t sign = number.size() > 1 && number[0] == '-' ? 1 : 0;
+      if (sign == number.size() || number.size() - sign > 10) return false;
+      for (std::size_t i = sign; i < number.size(); ++i)
+        if (!std::isdigit(static_cast<unsigned char>(number[i]))) return false;
+      if (std::abs(std::stoll(number)) > std::numeric_limits<int>::max()) return false;
+    }
+    if (end == token.size()) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+// CGAL's OBJ reader is lax about faces: it read "f 2.5 4 8" as vertex 2, and an index beyond an int ended the face
+// there. Every face corner of the file must be a whole index.
+void check_obj_faces(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  for (long long number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string keyword, token;
+    if (!(words >> keyword) || keyword != "f") continue;
+    while (words >> token && token[0] != '#')  // a comment ends the line
+      if (!is_face_corner(token))
+        throw mesh_error(path, "line " + std::to_string(number) + ": face corner '" + token +
+                                   "' is not a vertex index (a whole number within an int, or i/t/n)");
+  }
 }
 
 void read_soup(const std::string& path, const std::string& ext, std::vector<Point>& points,
@@ -115,6 +153,7 @@ MeshFile read_mesh(const std::string& path) {
     throw mesh_error(path, "unsupported format (use .obj, .off, .ply or .stl)");
   std::vector<Point> points;
   std::vector<Polygon> polygons;
+  if (ext == "obj") check_obj_faces(path);
   read_soup(path, ext, points, polygons);
   check_points(path, points);
   check_corner_counts(path, polygons);

@@ -102,7 +102,7 @@ TEST_F(MeshTest, polygons_are_split_into_fans) {
       {"square.obj",
        "# comment\no square\n" + square + "vt 0 0\nvn 0 0 1\ns off\nf 1/1/1 2/1/1 3/1/1\nf -4//1 -2//1 -1//1\n", 4,
        triangles({{0, 1, 2}, {0, 2, 3}})},
-      {"TRI.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", 3, triangles({{0, 1, 2}})},
+      {"TRI.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 # a comment\n", 3, triangles({{0, 1, 2}})},
       {"mixed.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n4 0 1 2 3\n3 0 1 4\n", 5,
        triangles({{0, 1, 2}, {0, 2, 3}, {0, 1, 4}})},
       {"quad.ply",
@@ -142,6 +142,11 @@ TEST_F(MeshTest, bad_files_are_named_with_their_problem) {
       {"far.obj", square + "f 1 2 9\n", "polygon 0 refers to vertex 8 (0-based) but there are only 4 vertices"},
       // CGAL's own range check lets the index one past the last vertex through.
       {"past.obj", square + "f 1 2 3\nf 1 3 5\n", "polygon 1 refers to vertex 4 (0-based)"},
+      // CGAL's OBJ reader read a fractional corner as its whole part, and ended a face at an index beyond an int.
+      {"fraction.obj", square + "f 1 2 3\nf 2.5 3 4\n", "line 6: face corner '2.5' is not a vertex index"},
+      {"huge.obj", square + "f 1 2 3 99999999999\n", "line 5: face corner '99999999999' is not a vertex index"},
+      {"word.obj", square + "f 1 2 x\n", "line 5: face corner 'x' is not a vertex index"},
+      {"slashes.obj", square + "f 1/ 2 3\n", "line 5: face corner '1/' is not a vertex index"},
       // CGAL's OFF reader stops at a bad index without keeping it, so only the format can be blamed.
       {"bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "not a valid OFF file"},
   };

@@ -31,7 +31,8 @@ class Parser(argparse.ArgumentParser):
         raise ArgumentError(message)
 
 
-def parse_arguments(argv):
+def parse_arguments(argv, defaults):
+    """@param defaults the add-on's core.options.FitOptions(), whose defaults the flags take"""
     parser = Parser(prog="batch.py", description="Fit armatures into meshes with CVT Armature Fit.")
     which = parser.add_mutually_exclusive_group(required=True)
     which.add_argument("--armature", help="name of the armature object to fit")
@@ -43,23 +44,26 @@ def parse_arguments(argv):
                              "Automatic Weights; e.g. the rig Rigify generated from a fitted metarig)")
     parser.add_argument("--model", choices=("centring", "paper"), default="centring",
                         help="centring: centre the bones keeping the rig's shape (default); paper: the CVT energy")
-    parser.add_argument("--pose-weight", type=float, default=0.0,
-                        help="centring: how firmly the rig keeps its pose as a whole (default 0: limbs may turn)")
+    parser.add_argument("--pose-weight", type=float, default=defaults.pose_weight,
+                        help=f"centring: how firmly the rig keeps its pose as a whole (default "
+                             f"{defaults.pose_weight:g}: limbs may turn)")
     placing = parser.add_mutually_exclusive_group()
     placing.add_argument("--align", action="store_true",
                          help="first move the rig as a whole into the meshes (one that faces across them is turned "
                               "a quarter about Z first); default: only where it stands clearly off them")
     placing.add_argument("--no-align", action="store_true", help="never move the rig as a whole first")
-    parser.add_argument("--cell-reach", type=float, default=0.0,
-                        help="centring: cut each bone's cells to this far across it, a fraction of the size "
-                             "(default 0: whole cells; 0.03 for a rig that already stands about right)")
+    parser.add_argument("--cell-reach", type=float, default=defaults.cell_reach,
+                        help=f"centring: cut each bone's cells to this far across it, a fraction of the size "
+                             f"(default {defaults.cell_reach:g}; 0: whole cells)")
     parser.add_argument("--no-mirror", action="store_true",
                         help="leave the fit as it is where the meshes are their own mirror image")
-    parser.add_argument("--gamma", type=float, default=0.02, help="paper: regularisation weight (default 0.02)")
+    parser.add_argument("--gamma", type=float, default=defaults.gamma,
+                        help=f"paper: regularisation weight (default {defaults.gamma:g})")
     parser.add_argument("--keep-shape", action="store_true",
                         help="regularise towards the rig's own angles at its joints")
-    parser.add_argument("--sampling", type=float, default=0.02,
-                        help="sampling interval as a fraction of the bbox diagonal (default 0.02)")
+    parser.add_argument("--sampling", type=float, default=defaults.sampling,
+                        help=f"sampling interval as a fraction of the bbox diagonal (default "
+                             f"{defaults.sampling:g})")
     parser.add_argument("--bones", choices=("deform", "selected"), default="deform",
                         help="fit every deform bone, or the selected ones as saved in the file (the other deform "
                              "bones stay, and are weighted with them)")
@@ -154,16 +158,16 @@ def opened_report(path):
 def main(argv):
     import bpy
 
-    arguments = parse_arguments(argv)
+    package = load_package()
+    options_module = import_module(".core.options", package.__name__)
+    arguments = parse_arguments(argv, options_module.FitOptions())
     for flag, path in (("--output", arguments.output), ("--report", arguments.report)):
         try:
             if path is not None and path.is_dir():  # Blender would move the directory aside and save under its name
                 raise ArgumentError(f"{flag} {path} is a directory: name a file")
         except OSError as error:  # "[Errno 36] File name too long: '...'" named no flag
             raise ArgumentError(f"{flag} {path}: {error.strerror}") from None
-    package = load_package()
     pipeline = import_module(".blender.pipeline", package.__name__)
-    options_module = import_module(".core.options", package.__name__)
     options = options_module.FitOptions(
         move_bones=not arguments.weights_only, model=arguments.model.upper(), pose_weight=arguments.pose_weight,
         align="ON" if arguments.align else "OFF" if arguments.no_align else "AUTO", mirror=not arguments.no_mirror,

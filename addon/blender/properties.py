@@ -59,9 +59,8 @@ _OPTIONS = {
     "cell_reach": (FloatProperty, "Cell Reach", dict(
         min=0.0, soft_max=0.1, step=0.1, precision=3,
         description="Centre, Keep Shape: how far across each bone its part of the body reaches, as a fraction of "
-                    "the meshes' size. 0 (the default) uses whole cells, for a template placed roughly; 0.03 keeps "
-                    "each bone centred in its own limb, not drawn into the body beyond it, for an armature that "
-                    "already stands about right (with Keep Pose 1)")),
+                    "the meshes' size: each bone is centred in its own limb, not drawn into the body beyond it. "
+                    "0 uses whole cells")),
     "gamma": (FloatProperty, "Gamma", dict(
         min=0.0, soft_max=0.2, step=0.1, precision=3,
         description="Weight of the regularisation that keeps each joint near the mean of its neighbours")),

@@ -17,7 +17,8 @@ class FitOptions:
     align: str = "AUTO"            # first move the armature as a whole into the meshes: ON, OFF, or AUTO where it
                                    # stands clearly off them (core.auto_align)
     mirror: bool = True            # make the fit symmetric where the meshes are their own mirror image
-    cell_reach: float = 0.0        # CENTRING: cut each bone's cells to this far across it (fraction of the size)
+    cell_reach: float = 0.03       # CENTRING: cut each bone's cells to this far across it (fraction of the size;
+                                   # 0: whole cells)
     gamma: float = 0.02            # PAPER: regularisation weight (paper Eq. 6)
     keep_shape: bool = False       # regularise towards the rig's own joint angles (keep_rest_shape, docs/math.md)
     sampling: float = 0.02         # sampling interval h as a fraction of the bbox diagonal (paper 4.1)

@@ -44,9 +44,12 @@ def parse_arguments(argv, defaults):
                              "Automatic Weights; e.g. the rig Rigify generated from a fitted metarig)")
     parser.add_argument("--model", choices=("centring", "paper"), default="centring",
                         help="centring: centre the bones keeping the rig's shape (default); paper: the CVT energy")
+    parser.add_argument("--keep-pose", choices=("auto", "on", "off"), default=defaults.keep_pose.lower(),
+                        help="centring: hold the rig's pose as a whole (on), or let its limbs turn (off); auto (the "
+                             "default) holds a rig the meshes are already weighted to, and then moves it into them "
+                             "as a whole first")
     parser.add_argument("--pose-weight", type=float, default=defaults.pose_weight,
-                        help=f"centring: how firmly the rig keeps its pose as a whole (default "
-                             f"{defaults.pose_weight:g}: limbs may turn)")
+                        help=f"centring: how firmly --keep-pose holds the pose (default {defaults.pose_weight:g})")
     placing = parser.add_mutually_exclusive_group()
     placing.add_argument("--align", action="store_true",
                          help="first move the rig as a whole into the meshes (one that faces across them is turned "
@@ -169,7 +172,8 @@ def main(argv):
             raise ArgumentError(f"{flag} {path}: {error.strerror}") from None
     pipeline = import_module(".blender.pipeline", package.__name__)
     options = options_module.FitOptions(
-        move_bones=not arguments.weights_only, model=arguments.model.upper(), pose_weight=arguments.pose_weight,
+        move_bones=not arguments.weights_only, model=arguments.model.upper(), keep_pose=arguments.keep_pose.upper(),
+        pose_weight=arguments.pose_weight,
         align="ON" if arguments.align else "OFF" if arguments.no_align else "AUTO", mirror=not arguments.no_mirror,
         cell_reach=arguments.cell_reach, gamma=arguments.gamma, keep_shape=arguments.keep_shape,
         sampling=arguments.sampling, bones=arguments.bones.upper(), write_groups=not arguments.no_groups,

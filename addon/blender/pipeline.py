@@ -17,6 +17,7 @@ from ..core.metarig import metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
 from ..core.summary import report_entry, summary_line
+from ..core.weighted_rig import weighted_rig_options
 from .crotch import legs_to_crotch
 from .modes import ModeGuard
 from .scene_read import check_editable, other_armature_notes, read_bones, read_meshes
@@ -48,6 +49,8 @@ def prepare(context, armature, meshes, options):
         raise FitError("nothing to do: Move Bones and Vertex Groups are both off")
     bones = read_bones(armature, meshes)
     options, notes = metarig_options(armature.name, bones, options)
+    options, weighted_notes = weighted_rig_options(armature.name, bones, options)
+    notes += weighted_notes
     engine_bones = bones.engine_bones(options.bones)
     soup = build_soup(read_meshes(context, armature, meshes))
     engine.load()

@@ -26,6 +26,11 @@ _ALIGN_CHOICES = (
                      "character stays as it is"),
     ("ON", "On", "Always"),
     ("OFF", "Off", "Never: an armature more than a mesh size away, or over ten times the meshes' size, is refused"))
+_KEEP_POSE_CHOICES = (
+    ("AUTO", "Auto", "Hold the pose of an armature the meshes are already weighted to (it was made for them, and "
+                     "Align First's Auto then moves it into them as a whole first); let a template's limbs turn"),
+    ("ON", "On", "Hold the pose: for a rig that already stands as the character does"),
+    ("OFF", "Off", "Let the limbs turn into the character's pose: for a template in another pose"))
 _SEGMENTATIONS = (
     ("AUTOMATIC", "Automatic",
      "Bone Heat up to 150,000 vertices, Nearest Sample above (where bone heat's solver needs gigabytes)"),
@@ -42,10 +47,13 @@ _OPTIONS = {
                     "them, in place of Automatic Weights (e.g. for the rig Rigify generated from a fitted "
                     "metarig)")),
     "model": (EnumProperty, "Method", dict(items=_METHODS)),
-    "pose_weight": (FloatProperty, "Keep Pose", dict(
+    "keep_pose": (EnumProperty, "Keep Pose", dict(
+        items=_KEEP_POSE_CHOICES,
+        description="Centre, Keep Shape: hold the armature's pose as a whole (Pose Weight), or let its limbs turn "
+                    "to meet the meshes (a template such as a metarig)")),
+    "pose_weight": (FloatProperty, "Pose Weight", dict(
         min=0.0, soft_max=10.0, step=10, precision=2,
-        description="How firmly the armature keeps its pose as a whole: 0 lets its limbs turn to meet the mesh "
-                    "(a template such as a metarig); 1 for a rig that already stands as the character does")),
+        description="How firmly Keep Pose holds the armature's pose as a whole")),
     "align": (EnumProperty, "Align First", dict(
         items=_ALIGN_CHOICES,
         description="First move the armature as a whole (one scale and a translation, or axis scales for CVT "
@@ -98,11 +106,12 @@ class CVTFitSettings(bpy.types.PropertyGroup):
     __annotations__ = fit_properties()
 
 
-_GROUP_OPTIONS = {"smooth_weights", "segmentation", "group_prefix", "keep_other_groups"}  # only mean something when groups are written
-_PAPER_OPTIONS = {"gamma", "keep_shape"}  # only mean something for the paper's energy
-_CENTRING_OPTIONS = {"pose_weight", "cell_reach"}  # only for the centring fit
-_MOVING_OPTIONS = {"model", "pose_weight", "align", "mirror", "cell_reach", "gamma", "keep_shape"}  # only when
-                                                                                                   # bones move
+# The options that only mean something when groups are written, for the paper's energy, for the centring fit, when
+# the bones move
+_GROUP_OPTIONS = {"smooth_weights", "segmentation", "group_prefix", "keep_other_groups"}
+_PAPER_OPTIONS = {"gamma", "keep_shape"}
+_CENTRING_OPTIONS = {"keep_pose", "pose_weight", "cell_reach"}
+_MOVING_OPTIONS = {"model", "keep_pose", "pose_weight", "align", "mirror", "cell_reach", "gamma", "keep_shape"}
 
 
 def draw_options(layout, owner):
@@ -114,4 +123,5 @@ def draw_options(layout, owner):
         row.enabled = (owner.write_groups or name not in _GROUP_OPTIONS) and \
             (owner.move_bones or name not in _MOVING_OPTIONS) and \
             (owner.model == 'PAPER' or name not in _PAPER_OPTIONS) and \
-            (owner.model == 'CENTRING' or name not in _CENTRING_OPTIONS)
+            (owner.model == 'CENTRING' or name not in _CENTRING_OPTIONS) and \
+            (owner.keep_pose != 'OFF' or name != "pose_weight")

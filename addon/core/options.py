@@ -5,6 +5,7 @@ from dataclasses import dataclass, fields
 
 BONE_CHOICES = ("DEFORM", "SELECTED")
 MODEL_CHOICES = ("CENTRING", "PAPER")  # graphcvt.fit_bones' model, upper case as Blender enums are
+KEEP_POSE_CHOICES = ("AUTO", "ON", "OFF")
 MAX_ROUNDS = 8            # re-sampling rounds (paper 4.1), fit_bones' default
 MAX_ITERATIONS = 200      # L-BFGS iterations per round, fit_bones' default
 
@@ -13,7 +14,9 @@ MAX_ITERATIONS = 200      # L-BFGS iterations per round, fit_bones' default
 class FitOptions:
     move_bones: bool = True        # fit the bones; off: keep them and only write the vertex groups (weights only)
     model: str = "CENTRING"        # CENTRING: centre the bones, keep the rig's shape; PAPER: the paper's energy
-    pose_weight: float = 0.0       # CENTRING: how firmly the armature keeps its pose as a whole (0: limbs may turn)
+    keep_pose: str = "AUTO"        # CENTRING: ON holds the armature's pose as a whole (by pose_weight), OFF lets its
+                                   # limbs turn; AUTO holds it where the meshes are weighted to it (core.weighted_rig)
+    pose_weight: float = 1.0       # CENTRING: how firmly Keep Pose holds the pose (the centring fit's nu)
     align: str = "AUTO"            # first move the armature as a whole into the meshes: ON, OFF, or AUTO where it
                                    # stands clearly off them (core.auto_align)
     mirror: bool = True            # make the fit symmetric where the meshes are their own mirror image
@@ -40,11 +43,20 @@ class FitOptions:
         """Read the options from anything with attributes of the same names (an operator, a PropertyGroup)."""
         return cls(**{name: getattr(owner, name) for name in cls.names()})
 
+    def held_pose_weight(self):
+        """The centring fit's pose weight: pose_weight where Keep Pose is ON, else 0 (AUTO must be chosen first:
+        core.weighted_rig)."""
+        if self.keep_pose not in KEEP_POSE_CHOICES:
+            raise ValueError(f"Keep Pose must be one of {', '.join(KEEP_POSE_CHOICES)}, not {self.keep_pose!r}")
+        if self.keep_pose == "AUTO":
+            raise ValueError("Keep Pose's Auto is chosen with the scene (core.weighted_rig) before the fit")
+        return float(self.pose_weight) if self.keep_pose == "ON" else 0.0
+
     def engine_arguments(self):
         """Keyword arguments of graphcvt.fit_bones that these options set (align is chosen with the scene:
         core.auto_align)."""
         return {"move_joints": bool(self.move_bones), "model": self.model.lower(),
-                "segmentation": self.segmentation.lower(), "pose_weight": float(self.pose_weight),
+                "segmentation": self.segmentation.lower(), "pose_weight": self.held_pose_weight(),
                 "mirror": bool(self.mirror), "cell_reach": float(self.cell_reach), "gamma": float(self.gamma),
                 "keep_rest_shape": bool(self.keep_shape), "h": None, "h_fraction": float(self.sampling),
                 "max_rounds": MAX_ROUNDS, "max_iterations": MAX_ITERATIONS}

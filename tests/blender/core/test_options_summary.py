@@ -11,7 +11,7 @@ summary = module("core.summary")
 
 
 def test_options_read_from_any_object_with_the_same_attribute_names():
-    chosen = dict(move_bones=False, model="PAPER", pose_weight=2.0, align="ON", mirror=False, cell_reach=0.03, gamma=0.5, keep_shape=True, sampling=0.01,
+    chosen = dict(move_bones=False, model="PAPER", keep_pose="ON", pose_weight=2.0, align="ON", mirror=False, cell_reach=0.03, gamma=0.5, keep_shape=True, sampling=0.01,
                   bones="SELECTED", write_groups=False, smooth_weights=False, segmentation="CELLS",
                   group_prefix="DEF-", bind=False, keep_other_groups=False)
     read = options.FitOptions.from_object(types.SimpleNamespace(**chosen, unrelated=1))

@@ -13,7 +13,7 @@ REPO = Path(__file__).resolve().parents[3]
 BUNDLED_HUMAN = REPO / "tests" / "data" / "Male_Casual.fbx"  # CC0, Quaternius (tests/data/LICENSE-CC0.txt)
 # Operator options for fitting a rig back into its own character, moved away: the centring fit (the add-on's
 # default), holding the pose as a whole, since the rig already stands as the character does (docs/math.md).
-REFIT_OPTIONS = dict(model='CENTRING', pose_weight=1.0)
+REFIT_OPTIONS = dict(model='CENTRING', keep_pose='ON', pose_weight=1.0)
 
 
 def build_dir():

@@ -82,6 +82,36 @@ def test_one_undo_restores_bones_and_groups(displaced):
     bs.assert_same_state(bs.scene_state(armature, meshes), before)
 
 
+@pytest.mark.parametrize("name", CHARACTERS)
+def test_the_defaults_hold_and_align_a_rig_the_meshes_are_weighted_to(name, empty_scene, addon):
+    """Keep Pose's Auto (core.weighted_rig): the character's own rig, moved away, is weighted to by its meshes, so
+    the defaults hold its pose and take Align First, exactly as Keep Pose On and Align First On do, and bring it
+    much closer than letting its limbs turn (measured: Chick 0.88% against 2.37% of the diagonal, Horse 1.94%
+    against 6.08%, Male_Casual 0.98% against 6.13%). Without its groups the same rig is a template."""
+    def fitted(options, groups=True):
+        for obj in list(bpy.data.objects):
+            bpy.data.objects.remove(obj)
+        armature, meshes, reference, weighted = bs.displaced_character(bs.character(name))
+        if not groups:
+            for obj in meshes:
+                obj.vertex_groups.clear()
+        diagonal = np.linalg.norm(np.subtract(*bs.bbox(bs.world_vertices(meshes)[0])))
+        entry, _ = addon.blender.pipeline.fit(bpy.context, armature, meshes, addon.core.options.FitOptions(**options))
+        ends = bs.world_ends(armature, weighted)
+        return entry, ends, bs.mean_joint_error(ends, reference) / diagonal
+
+    entry, ends, auto = fitted({})
+    assert any(w.startswith("Keep Pose (Auto): the meshes are weighted to") for w in entry["warnings"])
+    assert any(w.startswith("Align First (Auto): the meshes are weighted to") for w in entry["warnings"])
+    _, held_ends, _ = fitted(dict(keep_pose="ON", align="ON"))
+    assert all(np.array_equal(ends[bone][k], held_ends[bone][k]) for bone in ends for k in (0, 1))
+    _, _, turned = fitted(dict(keep_pose="OFF"))
+    print(f"{name}: Keep Pose Auto {100 * auto:.2f}%, Off {100 * turned:.2f}% of the diagonal")
+    assert auto < 0.6 * turned and auto < 0.025
+    entry, _, _ = fitted({}, groups=False)
+    assert not any("weighted to" in w for w in entry["warnings"] if w.startswith(("Keep Pose", "Align First"))), entry["warnings"]
+
+
 def test_align_first_brings_back_a_rig_placed_far_off(empty_scene):
     """The paper's Fig. 9 case E in Blender: the human's rig at 0.4 of its size and lifted by 40% of the diagonal.
     Without Align First the fit tangles in the chest (docs/accuracy.md); with it, the rig comes back."""
@@ -116,7 +146,7 @@ def test_a_helper_weighted_by_a_trace_is_not_fitted(empty_scene, addon):
     meshes[0].vertex_groups.new(name="floor_root").add([0], 0.3, 'REPLACE')
     bs.select(meshes + [armature], armature)
     entry, _ = addon.blender.pipeline.fit(bpy.context, armature, meshes,
-                                          addon.core.options.FitOptions(pose_weight=1.0))
+                                          addon.core.options.FitOptions(keep_pose="ON"))
     assert "floor_root" not in entry["fitted_bones"] and len(entry["fitted_bones"]) > 5
     assert any("floor_root" in warning and "less than one vertex" in warning for warning in entry["warnings"])
 

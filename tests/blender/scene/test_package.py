@@ -44,7 +44,8 @@ def test_operator_panel_and_menu_are_registered(addon):
     assert addon.blender.ui.draw_menu_entry in bpy.types.VIEW3D_MT_object._dyn_ui_initialize()
     assert addon.blender.ui.draw_parent_entry in bpy.types.VIEW3D_MT_object_parent._dyn_ui_initialize()
     settings = bpy.context.scene.cvt_fit
-    assert (settings.model, settings.pose_weight) == ('CENTRING', 0.0)
+    assert (settings.model, settings.keep_pose, settings.pose_weight) == ('CENTRING', 'AUTO', 1.0)
+    assert settings.cell_reach == pytest.approx(0.03)
     assert (settings.gamma, settings.sampling) == (pytest.approx(0.02), pytest.approx(0.02))
     assert settings.bones == 'DEFORM' and settings.move_bones and settings.align == 'AUTO'
     assert not settings.keep_shape

@@ -26,7 +26,7 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
     rigify_types = {bone.name: bone.rigify_type for bone in metarig.pose.bones}
     own_groups = {group.name for group in body.vertex_groups}  # the FBX rig's, kept
     bs.select([body, metarig], metarig)
-    # The add-on's defaults (the centring fit, Keep Pose 0) on the bones that become DEF- bones, which
+    # The add-on's defaults (the centring fit, Keep Pose Auto: a metarig's limbs turn) on the bones that become DEF- bones, which
     # human_with_metarig selects: heel.02, a pivot marker that Rigify sets on the floor, rides with its foot.
     # Groups are named for the rig Rigify will generate.
     fitted = [bone.name for bone in metarig.data.bones if bone.select]

@@ -1,0 +1,33 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Auto's choices for an armature the meshes are already weighted to. Such a rig was made for these meshes (or for
+a character that shares its bones' names): it stands as the character does, only not where or at the size the
+meshes now are (the mesh edited, the rig moved). Keep Pose's Auto then holds its pose as a whole, and Align First's
+Auto moves it into the meshes as a whole first. A template (a metarig, another character's rig) has no groups on
+them: its limbs may turn, and it is placed only where it stands clearly off them (core.auto_align).
+
+Measured (docs/accuracy.md, "The add-on's defaults"): the 76 characters' own rigs, scaled by 0.85 and jittered,
+end at 2.42% of the diagonal with their limbs free to turn and no Align First, and at 1.86% held and aligned; the
+54 rigs of another character with the same bones' names at 2.96% and 2.35%. In Blender (the Chick, the Horse and
+Male_Casual, their rigs scaled by 0.8 and moved by 5% of the diagonal): 2.37%, 6.08% and 6.13% against 0.88%,
+1.94% and 0.98%."""
+
+from dataclasses import replace
+
+
+def weighted_rig_options(name, bones, options):
+    """@param bones core.bones.ArmatureBones of the armature named `name`, options core.options.FitOptions
+    @return (the options with Keep Pose's Auto chosen, and Align First's Auto where the rig is held; notes for the
+            report)"""
+    held = options.move_bones and bones.weighted()
+    notes = []
+    if options.keep_pose == "AUTO":
+        options = replace(options, keep_pose="ON" if held else "OFF")
+        if held:
+            notes.append(f"Keep Pose (Auto): the meshes are weighted to '{name}', so it stands as the character "
+                         f"does: its pose was held as a whole")
+    # Selected Bones keeps the others where they are, and a rig with fixed joints is not moved as a whole
+    if held and options.keep_pose == "ON" and options.align == "AUTO" and options.bones == "DEFORM":
+        options = replace(options, align="ON")
+        notes.append(f"Align First (Auto): the meshes are weighted to '{name}': it was moved into them as a whole "
+                     f"first")
+    return options, notes

@@ -1,0 +1,68 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""core.weighted_rig: Keep Pose's and Align First's Auto for an armature the meshes are already weighted to."""
+
+import numpy as np
+import pytest
+
+from addon_source import module
+
+bones_module = module("core.bones")
+options = module("core.options")
+weighted_rig = module("core.weighted_rig")
+
+
+def chain(group_weights):
+    """Three deform bones in a chain, with the meshes' group weights summed per bone (absent: no group)."""
+    return bones_module.ArmatureBones(
+        names=["hips", "spine", "head"], parents=[None, "hips", "spine"], heads=np.zeros((3, 3)),
+        tails=np.ones((3, 3)), connected=[False, True, True], deform=[True] * 3, selected=[True] * 3,
+        matrix=np.eye(4), group_weights=group_weights)
+
+
+WEIGHTED = {"hips": 40.0, "spine": 25.5, "head": 80.0}
+
+
+def test_a_rig_the_meshes_are_weighted_to_is_held_and_aligned_first():
+    chosen, notes = weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), options.FitOptions())
+    assert (chosen.keep_pose, chosen.align) == ("ON", "ON")
+    assert chosen.engine_arguments()["pose_weight"] == options.FitOptions().pose_weight > 0
+    assert len(notes) == 2 and notes[0].startswith("Keep Pose (Auto)") and notes[1].startswith("Align First (Auto)")
+    assert all("'Armature'" in note for note in notes)
+
+
+@pytest.mark.parametrize("group_weights", [{}, {"hips": 0.5, "spine": 0.2}, {"other": 100.0}])
+def test_a_template_lets_its_limbs_turn_and_is_placed_only_where_it_stands_off(group_weights):
+    """No group, groups of less than one vertex's worth (traces, as core.bones.HELPER_WEIGHT), or groups of other
+    bones' names: a template."""
+    chosen, notes = weighted_rig.weighted_rig_options("Armature", chain(group_weights), options.FitOptions())
+    assert (chosen.keep_pose, chosen.align, notes) == ("OFF", "AUTO", [])
+    assert chosen.engine_arguments()["pose_weight"] == 0.0
+
+
+def test_the_users_choices_stay():
+    bones = chain(WEIGHTED)
+    for keep_pose in ("ON", "OFF"):
+        for align in ("ON", "OFF", "AUTO"):
+            chosen, notes = weighted_rig.weighted_rig_options(
+                "Armature", bones, options.FitOptions(keep_pose=keep_pose, align=align))
+            expected_align = "ON" if (keep_pose, align) == ("ON", "AUTO") else align
+            assert (chosen.keep_pose, chosen.align) == (keep_pose, expected_align)
+            assert len(notes) == (expected_align != align)
+    chosen, _ = weighted_rig.weighted_rig_options("Armature", bones, options.FitOptions(align="OFF"))
+    assert (chosen.keep_pose, chosen.align) == ("ON", "OFF")
+
+
+def test_selected_bones_and_weights_only_are_not_aligned():
+    """Selected Bones keeps the other bones where they are, so the rig is not moved as a whole; with Move Bones off
+    nothing is held or moved."""
+    chosen, notes = weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), options.FitOptions(bones="SELECTED"))
+    assert (chosen.keep_pose, chosen.align, len(notes)) == ("ON", "AUTO", 1)
+    chosen, notes = weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), options.FitOptions(move_bones=False))
+    assert (chosen.keep_pose, chosen.align, notes) == ("OFF", "AUTO", [])
+
+
+def test_auto_and_unknown_keep_pose_are_refused_by_the_engine_arguments():
+    with pytest.raises(ValueError, match="chosen with the scene"):
+        options.FitOptions().engine_arguments()
+    with pytest.raises(ValueError, match="Keep Pose must be one of AUTO, ON, OFF, not 'MAYBE'"):
+        options.FitOptions(keep_pose="MAYBE").engine_arguments()

@@ -49,8 +49,8 @@ def prepare(context, armature, meshes, options):
         raise FitError("nothing to do: Move Bones and Vertex Groups are both off")
     bones = read_bones(armature, meshes)
     options, notes = metarig_options(armature.name, bones, options)
-    options, weighted_notes = weighted_rig_options(armature.name, bones, options)
-    notes += weighted_notes
+    options, keep_pose_notes, align_note = weighted_rig_options(armature.name, bones, options)
+    notes += keep_pose_notes
     engine_bones = bones.engine_bones(options.bones)
     soup = build_soup(read_meshes(context, armature, meshes))
     engine.load()
@@ -74,6 +74,9 @@ def prepare(context, armature, meshes, options):
                                 faces_across)
     engine_bones = placed_bones(placement)
     notes += [placement.note] if placement.note else []
+    if align_note is not None and not placement.align:  # a rig held in its pose is moved as a whole first
+        placement.align = True
+        notes.append(align_note)
     if options.move_bones and bones.is_metarig() and not any(bone["fixed"] for bone in engine_bones):
         # (bones kept where they are, Selected Bones' others, are not stretched either)
         engine_bones, note = legs_to_crotch(engine_bones, bones, soup)

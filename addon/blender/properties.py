@@ -15,7 +15,8 @@ _METHODS = (
     ("PAPER", "CVT Energy",
      "Minimise the paper's segment CVT energy with its regularisation (Gamma, Keep Rig Shape)"))
 _BONE_CHOICES = (
-    ("DEFORM", "Deform Bones", "Fit every deform bone but helpers: where the meshes are already weighted to the "
+    ("DEFORM", "Deform Bones", "Fit every deform bone but helpers: an FBX leaf bone ('..._end') and, where the "
+                               "meshes are already weighted to the "
                                "armature, a bone whose group holds less than one vertex's worth follows its parent"),
     ("SELECTED", "Selected Bones", "Fit the selected bones; the other deform bones stay where they are (but the "
                                    "ends they share with selected ones) and are weighted with them"))

@@ -18,6 +18,15 @@ MIN_BONE_LENGTH = 1e-6
 # Stegosaurus's floor root, between its legs: 1.78% -> 8.16% of the diagonal, docs/accuracy.md). Its parent carries it.
 HELPER_WEIGHT = 1.0
 
+# A leaf bone that starts at its parent's tail and is named "..._end" (Blender's FBX exporter's Add Leaf Bones, which
+# its importer reads back; Mixamo's "HeadTop_End") marks where a chain ends, and deforms nothing: its tail is made up
+# (the parent's length again, so a shin's leaf reaches below the floor). Where the meshes carry no groups to tell,
+# fitted it drew its chain out: the Chick's, the Horse's and Male_Casual's own rigs over their meshes unweighted, in
+# place, ended 0.53%, 1.60% and 1.48% of the diagonal from their artists', with the leaves following 0.14%, 1.55% and
+# 0.67% (docs/accuracy.md, "The add-on's defaults"). The FBX gives such a leaf no vertex group, so where the meshes
+# are weighted to the rig it is no helper either (HELPER_WEIGHT asks for a group).
+LEAF_END_SUFFIX = "_end"
+
 
 @dataclass
 class ArmatureBones:
@@ -54,6 +63,20 @@ class ArmatureBones:
         return [name for name, d in zip(self.names, self.deform)
                 if d and self.group_weights.get(name, HELPER_WEIGHT) < HELPER_WEIGHT]
 
+    def leaf_ends(self):
+        """The deform bones that 'DEFORM' leaves out as chain-end markers (LEAF_END_SUFFIX): but one whose group holds
+        a vertex's worth, which deforms."""
+        parents = set(self.parents)
+        index = {name: i for i, name in enumerate(self.names)}
+
+        def at_parents_tail(i, parent):
+            j = index[parent]
+            return self.connected[i] or np.linalg.norm(self.heads[i] - self.tails[j]) <= \
+                1e-3 * np.linalg.norm(self.tails[j] - self.heads[j])
+        return [name for i, (name, parent, d) in enumerate(zip(self.names, self.parents, self.deform))
+                if d and parent is not None and name not in parents and name.lower().endswith(LEAF_END_SUFFIX)
+                and at_parents_tail(i, parent) and self.group_weights.get(name, 0) < HELPER_WEIGHT]
+
     def left_out(self, which):
         """The deform bones the fit leaves out: the helpers and Rigify's heel pivots, but those the user selected
         ('SELECTED')."""
@@ -65,6 +88,7 @@ class ArmatureBones:
         ungrouped = [name for name, d in zip(self.names, self.deform) if d and name not in self.group_weights
                      and name not in chosen] if which == "SELECTED" and self.weighted() else []
         return {"helpers": [name for name in self.helpers() if name not in chosen],
+                "leaf ends": [name for name in self.leaf_ends() if name not in chosen],
                 "heel pivots": [name for name in heel_pivots(self) if name not in chosen], "ungrouped": ungrouped}
 
     def left_out_notes(self, which, moving):
@@ -74,6 +98,9 @@ class ArmatureBones:
         if left_out["helpers"]:
             kept = "not fitted (they follow their parents)" if moving else "given no group"
             notes.append(f"{kept}, weighted by less than one vertex's worth: {', '.join(left_out['helpers'])}")
+        if left_out["leaf ends"]:
+            kept = "not fitted (they follow their parents)" if moving else "given no group"
+            notes.append(f"{kept}, leaf bones marking where a chain ends: {', '.join(left_out['leaf ends'])}")
         if left_out["heel pivots"]:
             notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): "
                          f"{', '.join(left_out['heel pivots'])}")

@@ -8,16 +8,16 @@ them: its limbs may turn, and it is placed only where it stands clearly off them
 Measured (docs/accuracy.md, "The add-on's defaults"): the 76 characters' own rigs, scaled by 0.85 and jittered,
 end at 2.42% of the diagonal with their limbs free to turn and no Align First, and at 1.86% held and aligned; the
 54 rigs of another character with the same bones' names at 2.96% and 2.35%. In Blender (the Chick, the Horse and
-Male_Casual, their rigs scaled by 0.8 and moved by 5% of the diagonal): 2.37%, 6.08% and 6.13% against 0.88%,
-1.94% and 0.98%."""
+Male_Casual, their rigs scaled by 0.8 and moved by 5% of the diagonal, their FBX leaf bones following): 2.39%,
+4.90% and 1.72% against 0.30%, 1.67% and 0.53%."""
 
 from dataclasses import replace
 
 
 def weighted_rig_options(name, bones, options):
     """@param bones core.bones.ArmatureBones of the armature named `name`, options core.options.FitOptions
-    @return (the options with Keep Pose's Auto chosen, and Align First's Auto where the rig is held; notes for the
-            report)"""
+    @return (the options with Keep Pose's Auto chosen, notes for the report, and where Align First's Auto takes
+            Align First (after any placement of its own, core.auto_align) the report's note for it, else None)"""
     held = options.move_bones and bones.weighted()
     notes = []
     if options.keep_pose == "AUTO":
@@ -26,8 +26,7 @@ def weighted_rig_options(name, bones, options):
             notes.append(f"Keep Pose (Auto): the meshes are weighted to '{name}', so it stands as the character "
                          f"does: its pose was held as a whole")
     # Selected Bones keeps the others where they are, and a rig with fixed joints is not moved as a whole
+    align_note = None
     if held and options.keep_pose == "ON" and options.align == "AUTO" and options.bones == "DEFORM":
-        options = replace(options, align="ON")
-        notes.append(f"Align First (Auto): the meshes are weighted to '{name}': it was moved into them as a whole "
-                     f"first")
-    return options, notes
+        align_note = f"Align First (Auto): the meshes are weighted to '{name}': it was moved into them as a whole first"
+    return options, notes, align_note

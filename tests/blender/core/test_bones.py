@@ -96,3 +96,49 @@ def test_the_report_names_the_bones_deform_leaves_out():
     assert bones.left_out_notes("SELECTED", True) == []
     bones.selected = [False, True, False]
     assert bones.left_out_notes("SELECTED", True) == bones.left_out_notes("DEFORM", True)
+
+
+def chain_with_leaf(name="arm_end", connected=False, leaf_head=(0, 0, 2)):
+    """root -> arm -> a leaf bone (`name`), every bone deforming, none selected."""
+    return bones_module.ArmatureBones(
+        names=["root", "arm", name], parents=[None, "root", "arm"],
+        heads=np.array([[0, 0, 0], [0, 0, 1], leaf_head], dtype=np.float64),
+        tails=np.array([[0, 0, 1], [0, 0, 2], [0, 0, 3]], dtype=np.float64),
+        connected=[False, True, connected], deform=[True] * 3, selected=[False] * 3, matrix=np.eye(4))
+
+
+@pytest.mark.parametrize("name,connected", [("arm_end", True), ("arm_end", False), ("HeadTop_End", False)])
+def test_deform_leaves_out_a_leaf_that_marks_a_chains_end_where_the_meshes_carry_no_groups(name, connected):
+    """An FBX leaf bone ('..._end' at its parent's tail, no children) follows its parent, unless its group holds a
+    vertex's worth: then it deforms."""
+    bones = chain_with_leaf(name, connected)
+    assert bones.leaf_ends() == [name]
+    assert [b["fit"] for b in bones.engine_bones("DEFORM")] == [True, True, False]
+    assert bones.left_out_notes("DEFORM", True) == \
+        [f"not fitted (they follow their parents), leaf bones marking where a chain ends: {name}"]
+    assert bones.left_out_notes("DEFORM", False) == [f"given no group, leaf bones marking where a chain ends: {name}"]
+    bones.selected = [False, False, True]  # chosen, it is fitted
+    assert [b["fit"] for b in bones.engine_bones("SELECTED")] == [True, True, True]
+    bones.group_weights = {"root": 50.0}  # the meshes weighted to the rig, the leaf in no group (as an FBX has it)
+    assert bones.leaf_ends() == [name]
+    bones.group_weights = {"root": 50.0, name: 3.0}  # its group holds weight: it deforms
+    assert bones.leaf_ends() == [] and all(b["fit"] for b in bones.engine_bones("DEFORM"))
+
+
+@pytest.mark.parametrize("change", ["not a leaf", "apart from its parent", "another name", "a root"])
+def test_a_bone_that_only_looks_like_a_chains_end_is_fitted(change):
+    if change == "not a leaf":
+        bones = bones_module.ArmatureBones(
+            names=["root", "arm_end", "hand"], parents=[None, "root", "arm_end"],
+            heads=np.array([[0, 0, 0], [0, 0, 1], [0, 0, 2]], dtype=np.float64),
+            tails=np.array([[0, 0, 1], [0, 0, 2], [0, 0, 3]], dtype=np.float64),
+            connected=[False, True, True], deform=[True] * 3, selected=[False] * 3, matrix=np.eye(4))
+    elif change == "apart from its parent":
+        bones = chain_with_leaf(leaf_head=(0, 0.1, 2))
+    elif change == "another name":
+        bones = chain_with_leaf("arm_tip", connected=True)
+    else:
+        bones = bones_module.ArmatureBones(
+            names=["root_end"], parents=[None], heads=np.zeros((1, 3)), tails=np.ones((1, 3)), connected=[False],
+            deform=[True], selected=[False], matrix=np.eye(4))
+    assert bones.leaf_ends() == [] and all(b["fit"] for b in bones.engine_bones("DEFORM"))

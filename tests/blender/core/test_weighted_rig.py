@@ -23,19 +23,20 @@ WEIGHTED = {"hips": 40.0, "spine": 25.5, "head": 80.0}
 
 
 def test_a_rig_the_meshes_are_weighted_to_is_held_and_aligned_first():
-    chosen, notes = weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), options.FitOptions())
-    assert (chosen.keep_pose, chosen.align) == ("ON", "ON")
+    chosen, notes, align_note = weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), options.FitOptions())
+    assert (chosen.keep_pose, chosen.align) == ("ON", "AUTO")  # Auto may still place it on the meshes' box first
     assert chosen.engine_arguments()["pose_weight"] == options.FitOptions().pose_weight > 0
-    assert len(notes) == 2 and notes[0].startswith("Keep Pose (Auto)") and notes[1].startswith("Align First (Auto)")
-    assert all("'Armature'" in note for note in notes)
+    assert len(notes) == 1 and notes[0].startswith("Keep Pose (Auto)") and align_note.startswith("Align First (Auto)")
+    assert "'Armature'" in notes[0] and "'Armature'" in align_note
 
 
 @pytest.mark.parametrize("group_weights", [{}, {"hips": 0.5, "spine": 0.2}, {"other": 100.0}])
 def test_a_template_lets_its_limbs_turn_and_is_placed_only_where_it_stands_off(group_weights):
     """No group, groups of less than one vertex's worth (traces, as core.bones.HELPER_WEIGHT), or groups of other
     bones' names: a template."""
-    chosen, notes = weighted_rig.weighted_rig_options("Armature", chain(group_weights), options.FitOptions())
-    assert (chosen.keep_pose, chosen.align, notes) == ("OFF", "AUTO", [])
+    template = chain(group_weights)
+    chosen, notes, align_note = weighted_rig.weighted_rig_options("Armature", template, options.FitOptions())
+    assert (chosen.keep_pose, chosen.align, notes, align_note) == ("OFF", "AUTO", [], None)
     assert chosen.engine_arguments()["pose_weight"] == 0.0
 
 
@@ -43,22 +44,23 @@ def test_the_users_choices_stay():
     bones = chain(WEIGHTED)
     for keep_pose in ("ON", "OFF"):
         for align in ("ON", "OFF", "AUTO"):
-            chosen, notes = weighted_rig.weighted_rig_options(
+            chosen, notes, align_note = weighted_rig.weighted_rig_options(
                 "Armature", bones, options.FitOptions(keep_pose=keep_pose, align=align))
-            expected_align = "ON" if (keep_pose, align) == ("ON", "AUTO") else align
-            assert (chosen.keep_pose, chosen.align) == (keep_pose, expected_align)
-            assert len(notes) == (expected_align != align)
-    chosen, _ = weighted_rig.weighted_rig_options("Armature", bones, options.FitOptions(align="OFF"))
-    assert (chosen.keep_pose, chosen.align) == ("ON", "OFF")
+            assert (chosen.keep_pose, chosen.align, notes) == (keep_pose, align, [])
+            assert (align_note is not None) == ((keep_pose, align) == ("ON", "AUTO"))
+    chosen, _, align_note = weighted_rig.weighted_rig_options("Armature", bones, options.FitOptions(align="OFF"))
+    assert (chosen.keep_pose, chosen.align, align_note) == ("ON", "OFF", None)
 
 
 def test_selected_bones_and_weights_only_are_not_aligned():
     """Selected Bones keeps the other bones where they are, so the rig is not moved as a whole; with Move Bones off
     nothing is held or moved."""
-    chosen, notes = weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), options.FitOptions(bones="SELECTED"))
-    assert (chosen.keep_pose, chosen.align, len(notes)) == ("ON", "AUTO", 1)
-    chosen, notes = weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), options.FitOptions(move_bones=False))
-    assert (chosen.keep_pose, chosen.align, notes) == ("OFF", "AUTO", [])
+    selected = options.FitOptions(bones="SELECTED")
+    chosen, notes, align_note = weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), selected)
+    assert (chosen.keep_pose, len(notes), align_note) == ("ON", 1, None)
+    weights_only = options.FitOptions(move_bones=False)
+    chosen, notes, align_note = weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), weights_only)
+    assert (chosen.keep_pose, notes, align_note) == ("OFF", [], None)
 
 
 def test_auto_and_unknown_keep_pose_are_refused_by_the_engine_arguments():

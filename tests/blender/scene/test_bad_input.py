@@ -93,18 +93,24 @@ def test_a_mesh_that_encloses_no_volume(chick):
 def test_an_armature_far_from_the_character(chick):
     """With the mesh moved 20 of its sizes away and Align First off, the armature is refused with the distance (the
     cells would not draw it in); with Align First on Auto (the default) the same armature is placed on the mesh
-    first and fitted."""
+    first and fitted: every bone within the mesh's box, as the artist's are (but a leaf that already stuck out of it,
+    Bone.009_end, which follows its parent)."""
     armature, meshes = chick
+
+    def within(ends, low, high):
+        return [name for name, pair in ends.items()
+                if all((end > low - 0.05 * (high - low)).all() and (end < high + 0.05 * (high - low)).all()
+                       for end in pair)]
+    inside = within(bs.world_ends(armature), *bs.bbox(bs.world_vertices(meshes)[0]))
+    assert len(inside) >= len(armature.data.bones) - 1
     for mesh in meshes:  # the meshes, not the armature: they are its children
         mesh.matrix_world.translation.x += 20 * max(mesh.dimensions)
     bpy.context.view_layer.update()
     fails_unchanged(armature, meshes, "cannot fit: the armature is .* mesh sizes from the mesh .*Align First",
                     align='OFF')
     assert bpy.ops.object.cvt_fit_armature(model='CENTRING') == {'FINISHED'}
-    low, high = bs.bbox(bs.world_vertices(meshes)[0])
-    for head, tail in bs.world_ends(armature).values():
-        for end in (head, tail):
-            assert (end > low - 0.05 * (high - low)).all() and (end < high + 0.05 * (high - low)).all(), end
+    ends = bs.world_ends(armature, inside)
+    assert within(ends, *bs.bbox(bs.world_vertices(meshes)[0])) == list(ends)
 
 
 def test_an_engine_failure(chick, addon, monkeypatch):

@@ -86,8 +86,8 @@ def test_one_undo_restores_bones_and_groups(displaced):
 def test_the_defaults_hold_and_align_a_rig_the_meshes_are_weighted_to(name, empty_scene, addon):
     """Keep Pose's Auto (core.weighted_rig): the character's own rig, moved away, is weighted to by its meshes, so
     the defaults hold its pose and take Align First, exactly as Keep Pose On and Align First On do, and bring it
-    much closer than letting its limbs turn (measured: Chick 0.88% against 2.37% of the diagonal, Horse 1.94%
-    against 6.08%, Male_Casual 0.98% against 6.13%). Without its groups the same rig is a template."""
+    much closer than letting its limbs turn (measured: Chick 0.30% against 2.39% of the diagonal, Horse 1.67%
+    against 4.90%, Male_Casual 0.53% against 1.72%). Without its groups the same rig is a template."""
     def fitted(options, groups=True):
         for obj in list(bpy.data.objects):
             bpy.data.objects.remove(obj)
@@ -109,7 +109,7 @@ def test_the_defaults_hold_and_align_a_rig_the_meshes_are_weighted_to(name, empt
     print(f"{name}: Keep Pose Auto {100 * auto:.2f}%, Off {100 * turned:.2f}% of the diagonal")
     assert auto < 0.6 * turned and auto < 0.025
     entry, _, _ = fitted({}, groups=False)
-    assert not any("weighted to" in w for w in entry["warnings"] if w.startswith(("Keep Pose", "Align First"))), entry["warnings"]
+    assert not any(w.startswith(("Keep Pose", "Align First")) and "weighted to" in w for w in entry["warnings"])
 
 
 def test_align_first_brings_back_a_rig_placed_far_off(empty_scene):

@@ -44,12 +44,13 @@ def parse_arguments(argv, defaults):
                              "Automatic Weights; e.g. the rig Rigify generated from a fitted metarig)")
     parser.add_argument("--model", choices=("centring", "paper"), default="centring",
                         help="centring: centre the bones keeping the rig's shape (default); paper: the CVT energy")
-    parser.add_argument("--keep-pose", choices=("auto", "on", "off"), default=defaults.keep_pose.lower(),
+    parser.add_argument("--keep-pose", choices=("auto", "on", "off"),
                         help="centring: hold the rig's pose as a whole (on), or let its limbs turn (off); auto (the "
-                             "default) holds a rig the meshes are already weighted to, and then moves it into them "
-                             "as a whole first")
-    parser.add_argument("--pose-weight", type=float, default=defaults.pose_weight,
-                        help=f"centring: how firmly --keep-pose holds the pose (default {defaults.pose_weight:g})")
+                             "default, or on with --pose-weight) holds a rig the meshes are already weighted to, and "
+                             "then moves it into them as a whole first")
+    parser.add_argument("--pose-weight", type=float,
+                        help=f"centring: how firmly the pose is held (default {defaults.pose_weight:g}; given alone, "
+                             f"--keep-pose on)")
     placing = parser.add_mutually_exclusive_group()
     placing.add_argument("--align", action="store_true",
                          help="first move the rig as a whole into the meshes (one that faces across them is turned "
@@ -87,8 +88,12 @@ def parse_arguments(argv, defaults):
         parser.error("--mesh goes with --armature, not with --all")
     if arguments.weights_only and arguments.no_groups:
         parser.error("--weights-only writes vertex groups only: it cannot go with --no-groups")
-    if not arguments.pose_weight >= 0:
+    if arguments.pose_weight is not None and not arguments.pose_weight >= 0:
         parser.error(f"--pose-weight must be >= 0, not {arguments.pose_weight}")
+    if arguments.keep_pose is None:  # a weight asked for is a pose to hold
+        arguments.keep_pose = "on" if arguments.pose_weight is not None else defaults.keep_pose.lower()
+    if arguments.pose_weight is None:
+        arguments.pose_weight = defaults.pose_weight
     if not arguments.gamma >= 0:
         parser.error(f"--gamma must be >= 0, not {arguments.gamma}")
     if not 0 < arguments.sampling <= 0.5:

@@ -64,18 +64,26 @@ class ArmatureBones:
                 if d and self.group_weights.get(name, HELPER_WEIGHT) < HELPER_WEIGHT]
 
     def leaf_ends(self):
-        """The deform bones that 'DEFORM' leaves out as chain-end markers (LEAF_END_SUFFIX): but one whose group holds
-        a vertex's worth, which deforms."""
-        parents = set(self.parents)
+        """The deform bones that 'DEFORM' leaves out as chain-end markers (LEAF_END_SUFFIX): a leaf, or a bone all of
+        whose children are such markers (Mixamo's HeadTop_End, with the FBX's HeadTop_End_end after it); but one
+        whose group holds a vertex's worth, which deforms."""
         index = {name: i for i, name in enumerate(self.names)}
+        children = {name: [] for name in self.names}
+        for name, parent in zip(self.names, self.parents):
+            if parent in children:
+                children[parent].append(name)
 
-        def at_parents_tail(i, parent):
-            j = index[parent]
+        def at_parents_tail(i):
+            j = index[self.parents[i]]
             return self.connected[i] or np.linalg.norm(self.heads[i] - self.tails[j]) <= \
                 1e-3 * np.linalg.norm(self.tails[j] - self.heads[j])
-        return [name for i, (name, parent, d) in enumerate(zip(self.names, self.parents, self.deform))
-                if d and parent is not None and name not in parents and name.lower().endswith(LEAF_END_SUFFIX)
-                and at_parents_tail(i, parent) and self.group_weights.get(name, 0) < HELPER_WEIGHT]
+
+        def marker(name):  # children before parents: a chain's markers are a handful of bones
+            i = index[name]
+            return (self.deform[i] and self.parents[i] in index and name.lower().endswith(LEAF_END_SUFFIX)
+                    and at_parents_tail(i) and self.group_weights.get(name, 0) < HELPER_WEIGHT
+                    and all(marker(child) for child in children[name]))
+        return [name for name in self.names if marker(name)]
 
     def left_out(self, which):
         """The deform bones the fit leaves out: the helpers and Rigify's heel pivots, but those the user selected

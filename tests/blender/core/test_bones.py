@@ -125,6 +125,18 @@ def test_deform_leaves_out_a_leaf_that_marks_a_chains_end_where_the_meshes_carry
     assert bones.leaf_ends() == [] and all(b["fit"] for b in bones.engine_bones("DEFORM"))
 
 
+def test_a_chain_of_end_markers_is_left_out_whole():
+    """Mixamo's HeadTop_End, and the FBX's leaf HeadTop_End_end after it: both mark the head's end."""
+    bones = bones_module.ArmatureBones(
+        names=["Head", "HeadTop_End", "HeadTop_End_end"], parents=[None, "Head", "HeadTop_End"],
+        heads=np.array([[0, 0, 0], [0, 0, 1], [0, 0, 2]], dtype=np.float64),
+        tails=np.array([[0, 0, 1], [0, 0, 2], [0, 0, 3]], dtype=np.float64),
+        connected=[False, False, False], deform=[True] * 3, selected=[False] * 3, matrix=np.eye(4))
+    assert bones.leaf_ends() == ["HeadTop_End", "HeadTop_End_end"]
+    bones.group_weights = {"HeadTop_End_end": 2.0}  # the leaf deforms: so does the bone it hangs from
+    assert bones.leaf_ends() == []
+
+
 @pytest.mark.parametrize("change", ["not a leaf", "apart from its parent", "another name", "a root"])
 def test_a_bone_that_only_looks_like_a_chains_end_is_fitted(change):
     if change == "not a leaf":

@@ -1,35 +1,44 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """A Rigify metarig's legs shortened to the character's crotch (core.leg_tops), found by a ray straight up from
-below the meshes, between the thighs, through Blender's BVH tree over the soup."""
+below the meshes, between the thighs, through Blender's BVH tree over the soup. Up is the metarig's own: its
+object's Z axis, so that a character leaning, with its metarig turned to lean with it, is measured along its body."""
 
 import numpy as np
 from mathutils import Vector
 from mathutils.bvhtree import BVHTree
 
-from ..core.leg_tops import UP, lowered_to_crotch, thigh_heads
+from ..core.leg_tops import lowered_to_crotch, thigh_heads
 from ..core.metarig import leg_bases
 
 
-def first_surface_above(soup, x, y):
-    """The height of the lowest surface of the soup straight above (x, y), or None where there is none."""
+def first_surface_above(soup, point, up):
+    """The height along `up` of the lowest surface of the soup straight above `point` (along up), or None where
+    there is none."""
     V = soup.face_vertices()
-    below = float(V[:, UP].min() - 0.01 * np.linalg.norm(V.max(0) - V.min(0)))
+    below = float((V @ up).min() - 0.01 * np.linalg.norm(V.max(0) - V.min(0)))
+    start = point + (below - point @ up) * up
     tree = BVHTree.FromPolygons(soup.V.tolist(), soup.T.tolist())
-    hit = tree.ray_cast(Vector((float(x), float(y), below)), Vector((0.0, 0.0, 1.0)))[0]
-    return None if hit is None else float(hit[UP])
+    hit = tree.ray_cast(Vector(start.tolist()), Vector(up.tolist()))[0]
+    return None if hit is None else float(np.array(hit) @ up)
 
 
-def between_the_legs(heads, V):
+def between_the_legs(heads, V, up):
     """Where the ray goes up: between the two thigh heads front to back, and in the middle of the meshes from left to
-    right (the metarig placed 1.5% of the diagonal to one side had its ray meet the inner thigh). Horizontal only."""
+    right (the metarig placed 1.5% of the diagonal to one side had its ray meet the inner thigh). Across `up` only."""
     middle = heads.mean(axis=0)
     left = heads[0] - heads[1]
-    left[UP] = 0
+    left -= (left @ up) * up
     if not np.linalg.norm(left) > 0:
         return middle
     left /= np.linalg.norm(left)
     along = V @ left
     return middle + (0.5 * (along.min() + along.max()) - middle @ left) * left
+
+
+def metarig_up(bones):
+    """The metarig's up in world space: its object's Z axis (core.bones.ArmatureBones.matrix)."""
+    axis = np.asarray(bones.matrix, dtype=np.float64)[:3, 2]
+    return axis / np.linalg.norm(axis)
 
 
 def legs_to_crotch(engine_bones, bones, soup):
@@ -41,9 +50,9 @@ def legs_to_crotch(engine_bones, bones, soup):
         return engine_bones, None
     V = soup.face_vertices()
     diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
-    middle = between_the_legs(thigh_heads(engine_bones, bases), V)
-    lowered, heights = lowered_to_crotch(engine_bones, bases, first_surface_above(soup, middle[0], middle[1]),
-                                         diagonal)
+    up = metarig_up(bones)
+    middle = between_the_legs(thigh_heads(engine_bones, bases), V, up)
+    lowered, heights = lowered_to_crotch(engine_bones, bases, first_surface_above(soup, middle, up), diagonal, up)
     if heights is None:
         return engine_bones, None
     return lowered, (f"Rigify metarig: its legs were shortened to the crotch, the thighs' heads lowered from "

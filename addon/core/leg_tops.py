@@ -24,7 +24,7 @@ CROTCH_REACH = 0.03
 # lie at 40-90% of that height, the Banana's at 15% (the ray meets its curled body below its legs).
 LOWEST_CROTCH = 0.35
 
-UP = 2  # world z
+WORLD_UP = (0.0, 0.0, 1.0)  # the up of a metarig whose object is not turned (crotch.py takes the object's own Z)
 
 
 def thigh_heads(bones, leg_bases):
@@ -35,25 +35,29 @@ def thigh_heads(bones, leg_bases):
     return np.array([by_name[name]["head"] for name in leg_bases], dtype=np.float64)
 
 
-def legs_stand(bones, leg_bases):
-    """Each thigh points mostly down (its drop more than half its length): the metarig stands upright, so that the
-    world's vertical runs along its legs (a metarig lying on its back, or turned upside down, is left as it is)."""
+def legs_stand(bones, leg_bases, up=WORLD_UP):
+    """Each thigh points mostly down (its drop along `up`, a unit vector, more than half its length): the metarig
+    stands on its legs, so that its vertical runs along them (one lying on its back within its own frame, or upside
+    down, is left as it is)."""
     by_name = {bone["name"]: bone for bone in bones}
+    up = np.asarray(up, dtype=np.float64)
     for name in leg_bases:
         head, tail = (np.asarray(by_name[name][end], dtype=np.float64) for end in ("head", "tail"))
-        if not head[UP] - tail[UP] > 0.5 * np.linalg.norm(tail - head):
+        if not (head - tail) @ up > 0.5 * np.linalg.norm(tail - head):
             return False
     return True
 
 
-def lowered_to_crotch(bones, leg_bases, crotch, diagonal):
-    """@param crotch the height of the crotch (world z), or None where none was found
+def lowered_to_crotch(bones, leg_bases, crotch, diagonal, up=WORLD_UP):
+    """@param crotch the height of the crotch along `up` (a unit vector: the metarig's vertical), or None where none
+           was found
     @return (the bones with every end's height remapped so that the thigh heads lie CROTCH_REACH * diagonal above
             the crotch, the old and new heights of the thigh heads), or (bones, None) where they lie no higher"""
-    heights = np.array([[bone["head"][UP], bone["tail"][UP]] for bone in bones], dtype=np.float64)
-    hips = float(thigh_heads(bones, leg_bases)[:, UP].mean())
+    up = np.asarray(up, dtype=np.float64)
+    heights = np.array([[np.dot(bone["head"], up), np.dot(bone["tail"], up)] for bone in bones], dtype=np.float64)
+    hips = float((thigh_heads(bones, leg_bases) @ up).mean())
     floor, top = float(heights.min()), float(heights.max())
-    if crotch is None or not legs_stand(bones, leg_bases):
+    if crotch is None or not legs_stand(bones, leg_bases, up):
         return bones, None
     target = crotch + CROTCH_REACH * diagonal
     if not (floor + LOWEST_CROTCH * (hips - floor) < crotch and target < hips < top):
@@ -65,8 +69,7 @@ def lowered_to_crotch(bones, leg_bases, crotch, diagonal):
         return target + (z - hips) * (top - target) / (top - hips)
 
     def moved(point):
-        point = [float(c) for c in point]
-        point[UP] = float(remapped(point[UP]))
-        return point
+        height = float(np.dot(point, up))
+        return [float(c) for c in np.asarray(point, dtype=np.float64) + (remapped(height) - height) * up]
 
     return [dict(bone, head=moved(bone["head"]), tail=moved(bone["tail"])) for bone in bones], (hips, target)

@@ -26,12 +26,32 @@ def test_thigh_heads_go_to_a_reach_above_the_crotch_the_floor_and_top_stay():
     target = 0.5 + leg_tops.CROTCH_REACH * 2.0
     assert heights == (1.0, target)
     by_name = {b["name"]: b for b in lowered}
-    assert by_name["thigh.L"]["head"] == [0.2, 0, target] and by_name["spine"]["head"] == [0, 0, target]
-    assert by_name["shin.R"]["tail"] == [-0.2, 0, 0] and by_name["spine"]["tail"] == [0, 0, 2]
+    assert np.allclose(by_name["thigh.L"]["head"], [0.2, 0, target])
+    assert np.allclose(by_name["spine"]["head"], [0, 0, target])
+    assert np.allclose(by_name["shin.R"]["tail"], [-0.2, 0, 0]) and np.allclose(by_name["spine"]["tail"], [0, 0, 2])
     # piecewise linear: the knee halfway down the legs stays halfway
     assert np.isclose(by_name["shin.L"]["head"][2], target / 2)
     assert by_name["thigh.L"]["head"][:2] == [0.2, 0]  # only heights change
     assert bones[1]["head"] == [0.2, 0, 1]  # the caller's list is not changed
+
+
+def test_a_turned_metarig_is_remapped_along_its_own_up():
+    """The same legs turned 0.5 rad about y, with up turned as they are: every end is the turned image of the
+    upright remap's."""
+    c, s = np.cos(0.5), np.sin(0.5)
+    turn = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    bones = legs_and_spine()
+    turned = [dict(b, head=list(turn @ b["head"]), tail=list(turn @ b["tail"])) for b in bones]
+    upright, heights = leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=0.5, diagonal=2.0)
+    lowered, turned_heights = leg_tops.lowered_to_crotch(turned, ["thigh.L", "thigh.R"], crotch=0.5, diagonal=2.0,
+                                                         up=turn @ [0, 0, 1])
+    assert np.allclose(turned_heights, heights)
+    for a, b in zip(upright, lowered):
+        assert np.allclose(turn @ a["head"], b["head"]) and np.allclose(turn @ a["tail"], b["tail"])
+    # read along the world's vertical instead, the turned legs are still taken to stand (0.5 rad < 60 degrees), and
+    # would be remapped wrongly: up must be the metarig's
+    wrong, _ = leg_tops.lowered_to_crotch(turned, ["thigh.L", "thigh.R"], crotch=0.5, diagonal=2.0)
+    assert not np.allclose(wrong[0]["head"], lowered[0]["head"])
 
 
 def test_legs_that_reach_no_higher_or_no_crotch_stay():

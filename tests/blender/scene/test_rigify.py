@@ -26,8 +26,9 @@ def test_metarig_fits_inside_the_body_and_still_generates(empty_scene):
     rigify_types = {bone.name: bone.rigify_type for bone in metarig.pose.bones}
     own_groups = {group.name for group in body.vertex_groups}  # the FBX rig's, kept
     bs.select([body, metarig], metarig)
-    # The add-on's defaults (the centring fit, Keep Pose Auto: a metarig's limbs turn) on the bones that become DEF- bones, which
-    # human_with_metarig selects: heel.02, a pivot marker that Rigify sets on the floor, rides with its foot.
+    # The add-on's defaults (the centring fit, Keep Pose Auto: a metarig's limbs turn) on the bones that become DEF-
+    # bones, which human_with_metarig selects: heel.02, a pivot marker that Rigify sets on the floor, rides with its
+    # foot.
     # Groups are named for the rig Rigify will generate.
     fitted = [bone.name for bone in metarig.data.bones if bone.select]
     assert bpy.ops.object.cvt_fit_armature(bones='SELECTED', group_prefix="DEF-", bind=False) == {"FINISHED"}
@@ -322,13 +323,15 @@ def test_a_quadruped_metarig_is_aligned_first_and_its_legs_come_to_the_artists(e
     assert after < 0.85 * before
 
 
-@pytest.mark.parametrize("aside", [0.0, 0.03])
-def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty_scene, aside):
+@pytest.mark.parametrize("aside, lean", [(0.0, 0.0), (0.03, 0.0), (0.0, 0.5)])
+def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty_scene, aside, lean):
     """The bundled human with its legs squashed to half their length, the metarig scaled to its height: the
     metarig's hips then stand at the character's belly, and the centring keeps them there. Its thighs' heads are
     lowered to 3% of the diagonal above the crotch before the fit (core.leg_tops), and the fitted hips end near the
     squashed artist's (Quaternius's hips lie at the crotch). The same with the metarig placed 3% of the diagonal to
-    one side (the ray between its thighs met the inner thigh there, and missed further out)."""
+    one side (the ray between its thighs met the inner thigh there, and missed further out), and with the character
+    and its metarig leaning 0.5 rad forward as objects (measured along the metarig's own up, its object's Z: along
+    the world's, the ray rose through the leaning body from where the crotch is not)."""
     armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
     ends = bs.world_ends(armature)
     floor = bs.world_vertices(meshes)[0][:, 2].min()
@@ -340,14 +343,21 @@ def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty
     diagonal = np.linalg.norm(high - low)
     squashed = floor + 0.5 * (hips - floor)
     metarig.location.x += aside * diagonal
+    turn = mathutils.Matrix.Rotation(lean, 4, 'X')  # about the world's origin, where the character stands
+    for obj in (body, metarig):
+        obj.matrix_world = turn @ obj.matrix_world
     bpy.context.view_layer.update()
+    up = np.array(turn.to_3x3() @ mathutils.Vector((0, 0, 1)))
+
+    def height(point):  # along the character's own vertical, from its (turned) floor
+        return float(np.dot(point, up))
     start = bs.world_ends(metarig)
-    assert start["thigh.L"][0][2] - squashed > 0.08 * diagonal  # the metarig's hips start at the belly
+    assert height(start["thigh.L"][0]) - squashed > 0.08 * diagonal  # the metarig's hips start at the belly
     bs.select([body, metarig], metarig)
     assert bpy.ops.object.cvt_fit_armature() == {"FINISHED"}
     ends = bs.world_ends(metarig)
     for side in ("L", "R"):  # 3% above the crotch, which lies 1.4% above this artist's hips
-        assert abs(ends[f"thigh.{side}"][0][2] - squashed) < 0.05 * diagonal, side
+        assert abs(height(ends[f"thigh.{side}"][0]) - squashed) < 0.05 * diagonal, side
     V, T = bs.world_vertices([body])
     points = np.array([end for name in ("thigh.L", "shin.L", "foot.L") for end in ends[name]])
     assert (bs.winding_numbers(points, V, T) > 0.5).all()  # the legs in the legs

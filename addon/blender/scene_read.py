@@ -221,6 +221,8 @@ def read_mesh(depsgraph, obj):
 
 
 def read_meshes(context, armature, meshes):
+    for obj in meshes:  # an edit from a script may have left the evaluated mesh untagged: vertex_groups.clear() left
+        obj.update_tag(refresh={'DATA'})  # it deformed by its pose, even at Rest Position
     with rest_pose(context, armature) as depsgraph:
         return [read_mesh(depsgraph, obj) for obj in meshes]
 

@@ -112,6 +112,23 @@ def test_the_defaults_hold_and_align_a_rig_the_meshes_are_weighted_to(name, empt
     assert not any(w.startswith(("Keep Pose", "Align First")) and "weighted to" in w for w in entry["warnings"])
 
 
+@pytest.mark.parametrize("groups", [True, False])
+def test_the_meshes_are_read_at_rest(empty_scene, addon, groups):
+    """Male_Casual's file poses its rig (its animation's first frame, arms down): the fit reads the mesh at the
+    rig's Rest Position, its own T-posed vertices, also after a script cleared its vertex groups (Blender then kept
+    the mesh deformed by the pose, at Rest Position too, until the mesh was tagged for an update)."""
+    armature, meshes = bs.import_fbx(bs.character("Male_Casual"))
+    assert addon.blender.scene_read.posed(armature)
+    if not groups:
+        for obj in meshes:
+            obj.vertex_groups.clear()
+    prepared = addon.blender.pipeline.prepare(bpy.context, armature, meshes, addon.core.options.FitOptions())
+    own = np.concatenate([[tuple(obj.matrix_world @ v.co) for v in obj.data.vertices] for obj in meshes])
+    assert prepared.soup.V.shape == own.shape
+    np.testing.assert_allclose(prepared.soup.V, own, atol=1e-6 * np.linalg.norm(np.ptp(own, axis=0)))
+    assert armature.data.pose_position == 'POSE'
+
+
 def test_align_first_brings_back_a_rig_placed_far_off(empty_scene):
     """The paper's Fig. 9 case E in Blender: the human's rig at 0.4 of its size and lifted by 40% of the diagonal.
     Without Align First the fit tangles in the chest (docs/accuracy.md); with it, the rig comes back."""

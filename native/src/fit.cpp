@@ -267,6 +267,10 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     if (std::min(i, j) < 0 || std::max(i, j) >= X.rows())
       throw std::invalid_argument("mirror pair (" + std::to_string(i) + ", " + std::to_string(j) +
                                   ") out of range [0, " + std::to_string(X.rows()) + ")");
+  for (int i : options.mirror_unpaired)
+    if (i < 0 || i >= X.rows())
+      throw std::invalid_argument("mirror_unpaired joint " + std::to_string(i) + " out of range [0, " +
+                                  std::to_string(X.rows()) + ")");
   if (!options.labelling.empty() && options.labelling.size() != static_cast<std::size_t>(E.rows()))
     throw std::invalid_argument("labelling has " + std::to_string(options.labelling.size()) + " entries for " +
                                 std::to_string(E.rows()) + " segments");
@@ -343,7 +347,8 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
     const auto plane = domain.tree ? mirror_plane(near_surface, unit_V, T) : mirror_plane(unit_V, T, 0.005);
     if (plane) {
       const Points symmetric =
-          symmetrised(joints, mirror_pairs(joints, bones, *plane, 0.08, options.mirror_pairs), *plane, is_fixed);
+          symmetrised(joints, mirror_pairs(joints, bones, *plane, 0.08, options.mirror_pairs, options.mirror_unpaired),
+                      *plane, is_fixed);
       Eigen::Index collapsed = -1;
       for (Eigen::Index k = 0; k < bones.rows() && collapsed < 0; ++k)
         if (!((symmetric.row(bones(k, 1)) - symmetric.row(bones(k, 0))).norm() > 1e-6)) collapsed = labelling[k];

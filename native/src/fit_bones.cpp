@@ -17,26 +17,35 @@ namespace {
 
 // Joint pairs from bone names (Blender's X-Axis Mirror pairs "Arm.L" with "Arm.R"): a fitted bone's ends with
 // those of its namesake on the other side. In a rig that names its sides, a joint of no sided bone (Spine, Neck)
-// is on the plane.
-MirrorPairs pairs_by_name(const std::vector<Bone>& bones, const SkeletonGraph& graph) {
+// is on the plane. The joints of a sided bone whose namesake is missing or not fitted have no image.
+struct NamedPairs {
+  MirrorPairs pairs;
+  std::vector<int> unpaired;
+};
+
+NamedPairs pairs_by_name(const std::vector<Bone>& bones, const SkeletonGraph& graph) {
   std::unordered_map<std::string, int> index;
   for (std::size_t b = 0; b < bones.size(); ++b) index[bones[b].name] = static_cast<int>(b);
-  MirrorPairs pairs;
-  std::vector<bool> sided(graph.joints.rows(), false);
+  NamedPairs named;
+  std::vector<bool> sided(graph.joints.rows(), false), paired(graph.joints.rows(), false);
   for (int b : graph.fitted_bones) {
     const std::string other_name = flipped_side_name(bones[b].name);
     if (other_name.empty()) continue;
     sided[graph.bone_head_joint[b]] = sided[graph.bone_tail_joint[b]] = true;
     const auto other = index.find(other_name);
-    if (other == index.end() || other->second < b || graph.bone_head_joint[other->second] < 0) continue;
-    pairs.emplace_back(graph.bone_head_joint[b], graph.bone_head_joint[other->second]);
-    pairs.emplace_back(graph.bone_tail_joint[b], graph.bone_tail_joint[other->second]);
+    if (other == index.end() || graph.bone_head_joint[other->second] < 0) continue;
+    paired[graph.bone_head_joint[b]] = paired[graph.bone_tail_joint[b]] = true;
+    if (other->second < b) continue;  // paired from its namesake
+    named.pairs.emplace_back(graph.bone_head_joint[b], graph.bone_head_joint[other->second]);
+    named.pairs.emplace_back(graph.bone_tail_joint[b], graph.bone_tail_joint[other->second]);
   }
-  if (pairs.empty()) return pairs;
+  for (int j = 0; j < static_cast<int>(sided.size()); ++j)
+    if (sided[j] && !paired[j]) named.unpaired.push_back(j);
+  if (named.pairs.empty()) return named;
   for (int b : graph.fitted_bones)
     for (int j : {graph.bone_head_joint[b], graph.bone_tail_joint[b]})
-      if (!sided[j]) pairs.emplace_back(j, j);
-  return pairs;
+      if (!sided[j]) named.pairs.emplace_back(j, j);
+  return named;
 }
 
 // The graph's joints turned to face the mesh (faced_to_mesh), its fitted bones as the rows of joints.
@@ -54,7 +63,7 @@ bool faces_across(const Points& V, const Triangles& T, const std::vector<Bone>& 
   validate_bones(bones);
   validate_soup(V, T);
   const SkeletonGraph graph = skeleton_to_graph(bones, skeleton_options);
-  return graph_facing(V, T, graph, pairs_by_name(bones, graph)).quarter_turns != 0;
+  return graph_facing(V, T, graph, pairs_by_name(bones, graph).pairs).quarter_turns != 0;
 }
 
 BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones, const FitOptions& options,
@@ -67,14 +76,15 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   fit_options.labelling.assign(result.graph.segment_is_link.size(), true);
   for (std::size_t e = 0; e < fit_options.labelling.size(); ++e)
     fit_options.labelling[e] = !result.graph.segment_is_link[e];
-  const MirrorPairs named_pairs = pairs_by_name(bones, result.graph);
-  if (fit_options.mirror && fit_options.mirror_pairs.empty()) fit_options.mirror_pairs = named_pairs;
+  const NamedPairs named = pairs_by_name(bones, result.graph);
+  if (fit_options.mirror && fit_options.mirror_pairs.empty() && fit_options.mirror_unpaired.empty())
+    fit_options.mirror_pairs = named.pairs, fit_options.mirror_unpaired = named.unpaired;
   for (int j : fixed_joints(bones, result.graph)) fit_options.fixed_joints.push_back(j);
   // Align First starts by turning the rig to face the mesh's way (facing.h); the rest of it is fit_graph's. It moves
   // no graph with fixed joints.
   const bool aligning = options.align && fit_options.fixed_joints.empty();
   Facing facing{result.graph.joints};
-  if (aligning) facing = graph_facing(V, T, result.graph, named_pairs);
+  if (aligning) facing = graph_facing(V, T, result.graph, named.pairs);
   result.fit = fit_graph(V, T, facing.joints, result.graph.segments, fit_options);
   if (facing.guessed && !result.fit.cancelled) {
     // Neither feet nor toes say which way: the other quarter turn is fitted too, and the lower energy wins.

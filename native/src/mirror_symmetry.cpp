@@ -94,7 +94,7 @@ std::string flipped_side_name(const std::string& name) {
 }
 
 MirrorPairs mirror_pairs(const Points& X, const Segments& E, const MirrorPlane& plane, double tolerance,
-                         const MirrorPairs& known) {
+                         const MirrorPairs& known, const std::vector<int>& unpaired) {
   const int n = static_cast<int>(X.rows());
   const auto apart = [&](int i, int j) { return (plane.mirrored(X.row(i)) - X.row(j).transpose()).norm(); };
   MirrorPairs pairs;
@@ -107,6 +107,7 @@ MirrorPairs mirror_pairs(const Points& X, const Segments& E, const MirrorPlane& 
     else
       pairs.emplace_back(i, j);
   }
+  for (int i : unpaired) open[i] = false;  // (one in a known pair has been closed by it)
   // Each open joint's nearest mirror image among the open joints (itself included).
   std::vector<int> nearest(n, -1);
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());

@@ -122,6 +122,18 @@ TEST(mirror_symmetry, known_pairs_win_over_positions_and_a_short_bone_across_the
   EXPECT_EQ(mirror_pairs(across, bone, plane, 0.1), (MirrorPairs{{0, 1}}));  // each other's image, not on it
 }
 
+TEST(mirror_symmetry, a_joint_known_to_have_no_image_is_in_no_pair) {
+  const Points X = t_joints();
+  Segments E(4, 2);
+  E << 0, 1, 1, 2, 1, 3, 1, 4;
+  const MirrorPlane plane{0, 0};
+  // 2 would go onto the plane as its own nearest image, and 3 would pair with 4 by position: 4, alone and far from
+  // the plane, is in no pair either
+  EXPECT_EQ(mirror_pairs(X, E, plane, 0.1, {}, {2, 3}), (MirrorPairs{{0, 0}, {1, 1}}));
+  // a known pair wins
+  EXPECT_EQ(mirror_pairs(X, E, plane, 0.1, {{3, 4}}, {3}), (MirrorPairs{{3, 4}, {0, 0}, {1, 1}, {2, 2}}));
+}
+
 TEST(mirror_symmetry, a_chain_tip_is_not_the_image_of_a_joint_inside_the_other_chain) {
   // The T's arms, the right one a bone longer (as the Eagle's artist drew one wing with five bones, the other
   // with four): the left tip 4 lies at the image of the right elbow 3, but 3 ends two bones and 4 one.
@@ -193,6 +205,27 @@ TEST(mirror_symmetry, fit_bones_pairs_bones_by_their_names) {
   EXPECT_NEAR(fit.head_tail[0].first.x(), -fit.head_tail[1].first.x(), 1e-14);
   EXPECT_NEAR(fit.head_tail[0].second.x(), -fit.head_tail[1].second.x(), 1e-14);
   EXPECT_NEAR(fit.head_tail[0].second.z(), fit.head_tail[1].second.z(), 1e-14);
+}
+
+TEST(mirror_symmetry, a_sided_bone_whose_namesake_is_missing_stays_off_the_plane) {
+  // A one-legged rig in a symmetric box: pairing by position had taken leg.L's joints, near the middle, for their
+  // own images and put them onto the plane; its name says it has a side, and its mate is missing.
+  const Mesh mesh = box(Vec3(-1, -0.2, -0.2), Vec3(1, 0.2, 0.2));
+  std::vector<Bone> bones(3);
+  bones[0].name = "arm.L";
+  bones[0].head = Vec3(0.3, 0, 0);
+  bones[0].tail = Vec3(0.9, 0, 0);
+  bones[1].name = "arm.R";
+  bones[1].head = Vec3(-0.3, 0, 0);
+  bones[1].tail = Vec3(-0.9, 0, 0);
+  bones[2].name = "leg.L";
+  bones[2].head = Vec3(0.0, 0, 0.1);
+  bones[2].tail = Vec3(0.02, 0, -0.15);
+  const BoneFitResult fit = fit_bones(mesh.V, mesh.T, bones, centring());
+  EXPECT_EQ(fit.fit.mirror_axis, 0);
+  EXPECT_NEAR(fit.head_tail[0].first.x(), -fit.head_tail[1].first.x(), 1e-14);  // the arms are mirrored
+  EXPECT_GT(fit.head_tail[2].first.x(), 0.01);
+  EXPECT_GT(fit.head_tail[2].second.x(), 0.01);
 }
 
 }  // namespace

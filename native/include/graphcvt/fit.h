@@ -45,6 +45,8 @@ struct FitOptions {
                                  // bbox centre, make the fitted joints so (mirror_symmetry.h)
   std::vector<std::pair<int, int>> mirror_pairs;  // with mirror: joints known to be each other's image
                                                   // (fit_bones: by bone names); the others pair by position
+  std::vector<int> mirror_unpaired;   // with mirror: joints known to have no image (fit_bones: those of a sided bone
+                                      // whose namesake is missing, a one-legged rig's leg); they stay as fitted
   double h = 0;                       // sampling interval in mesh units; <= 0: h_fraction of the bbox diagonal
   double h_fraction = 0.02;           // section 4.1
   std::vector<int> fixed_joints;      // joints that do not move

@@ -45,10 +45,11 @@ std::string flipped_side_name(const std::string& name);
 // paired by position: i and j when each is the other's nearest mirror image, within `tolerance`, and both end as many
 // segments of `E`; and i with itself when it is its own nearest, within `tolerance` of its image. A segment of `E`
 // (the bones; links may shorten) whose two ends would both go onto the plane, halving its length, pairs its ends
-// with each other instead.
+// with each other instead. A joint of `unpaired` in no known pair is in none: it has no image (a one-legged rig's
+// leg, which pairing by position put onto the plane).
 using MirrorPairs = std::vector<std::pair<int, int>>;
 MirrorPairs mirror_pairs(const Points& X, const Segments& E, const MirrorPlane& plane, double tolerance,
-                         const MirrorPairs& known = {});
+                         const MirrorPairs& known = {}, const std::vector<int>& unpaired = {});
 
 // X made symmetric. The pairs tie joints into groups, each with one side and the other. A group of one joint a side
 // becomes the pair's mean up to the mirror ((x_i + M x_j)/2 and its image): the symmetric joints nearest X in least

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "graphcvt/domain.h"
 #include "graphcvt/fit.h"
@@ -191,15 +192,19 @@ TEST(mirror_symmetry, a_fit_in_a_symmetric_solid_is_symmetric_and_without_mirror
   EXPECT_NEAR(fit.joints(3, 0), 0.5 * (asymmetric.joints(3, 0) - asymmetric.joints(2, 0)), 0.02);
 }
 
+Bone named_bone(const std::string& name, const Vec3& head, const Vec3& tail) {
+  Bone bone;
+  bone.name = name;
+  bone.head = head;
+  bone.tail = tail;
+  return bone;
+}
+
 TEST(mirror_symmetry, fit_bones_pairs_bones_by_their_names) {
   const Mesh mesh = box(Vec3(-1, -0.2, -0.2), Vec3(1, 0.2, 0.2));
-  std::vector<Bone> bones(2);
-  bones[0].name = "arm.L";
-  bones[0].head = Vec3(0.1, 0, 0);
-  bones[0].tail = Vec3(0.9, 0.05, 0);
-  bones[1].name = "arm.R";
-  bones[1].head = Vec3(-0.5, 0.1, 0);  // 20% of the diagonal off the image of arm.L: too far to pair by position
-  bones[1].tail = Vec3(-0.95, -0.05, 0.05);
+  // arm.R 20% of the diagonal off the image of arm.L: too far to pair by position
+  const std::vector<Bone> bones{named_bone("arm.L", Vec3(0.1, 0, 0), Vec3(0.9, 0.05, 0)),
+                                named_bone("arm.R", Vec3(-0.5, 0.1, 0), Vec3(-0.95, -0.05, 0.05))};
   const BoneFitResult fit = fit_bones(mesh.V, mesh.T, bones, centring());
   EXPECT_EQ(fit.fit.mirror_axis, 0);
   EXPECT_NEAR(fit.head_tail[0].first.x(), -fit.head_tail[1].first.x(), 1e-14);
@@ -211,16 +216,9 @@ TEST(mirror_symmetry, a_sided_bone_whose_namesake_is_missing_stays_off_the_plane
   // A one-legged rig in a symmetric box: pairing by position had taken leg.L's joints, near the middle, for their
   // own images and put them onto the plane; its name says it has a side, and its mate is missing.
   const Mesh mesh = box(Vec3(-1, -0.2, -0.2), Vec3(1, 0.2, 0.2));
-  std::vector<Bone> bones(3);
-  bones[0].name = "arm.L";
-  bones[0].head = Vec3(0.3, 0, 0);
-  bones[0].tail = Vec3(0.9, 0, 0);
-  bones[1].name = "arm.R";
-  bones[1].head = Vec3(-0.3, 0, 0);
-  bones[1].tail = Vec3(-0.9, 0, 0);
-  bones[2].name = "leg.L";
-  bones[2].head = Vec3(0.0, 0, 0.1);
-  bones[2].tail = Vec3(0.02, 0, -0.15);
+  const std::vector<Bone> bones{named_bone("arm.L", Vec3(0.3, 0, 0), Vec3(0.9, 0, 0)),
+                                named_bone("arm.R", Vec3(-0.3, 0, 0), Vec3(-0.9, 0, 0)),
+                                named_bone("leg.L", Vec3(0.0, 0, 0.1), Vec3(0.02, 0, -0.15))};
   const BoneFitResult fit = fit_bones(mesh.V, mesh.T, bones, centring());
   EXPECT_EQ(fit.fit.mirror_axis, 0);
   EXPECT_NEAR(fit.head_tail[0].first.x(), -fit.head_tail[1].first.x(), 1e-14);  // the arms are mirrored

@@ -5,8 +5,8 @@
             [--character tests/data/Male_Casual.fbx] [--rig metarig|own]
 
 --rig metarig (default): Rigify's basic human metarig, scaled to the character's height, is fitted into the mesh
-with the add-on's defaults (the centring fit, Keep Pose 0, so that the metarig's lowered arms turn into the
-character's; on a metarig only its bones are written), Rigify generates the control rig, and the add-on weights the
+with the add-on's defaults (the centring fit; Keep Pose's Auto lets a template's limbs turn, so that the metarig's
+lowered arms turn into the character's; on a metarig only its bones are written), Rigify generates the control rig, and the add-on weights the
 mesh to the generated rig's deform bones (Move Bones off) and binds it.
 --rig own: the character's own skeleton, scaled 0.8 and shifted, is fitted back (its bones that carry weight; the
 others follow them); the report gives the mean joint error before and after against the file's own rig (blender_scene.REFIT_OPTIONS).

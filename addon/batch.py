@@ -13,6 +13,7 @@ error on stderr, and nothing saved. Run it from the installed add-on, or from a 
 import argparse
 import importlib.util
 import json
+import math
 import os
 import sys
 from dataclasses import asdict
@@ -44,7 +45,7 @@ def parse_arguments(argv, defaults):
                              "Automatic Weights; e.g. the rig Rigify generated from a fitted metarig)")
     parser.add_argument("--model", choices=("centring", "paper"), default="centring",
                         help="centring: centre the bones keeping the rig's shape (default); paper: the CVT energy")
-    parser.add_argument("--keep-pose", choices=("auto", "on", "off"),
+    parser.add_argument("--keep-pose", choices=("auto", "on", "off"), type=str.lower,
                         help="centring: hold the rig's pose as a whole (on), or let its limbs turn (off); auto (the "
                              "default, or on with --pose-weight) holds a rig the meshes are already weighted to, and "
                              "then moves it into them as a whole first")
@@ -88,14 +89,14 @@ def parse_arguments(argv, defaults):
         parser.error("--mesh goes with --armature, not with --all")
     if arguments.weights_only and arguments.no_groups:
         parser.error("--weights-only writes vertex groups only: it cannot go with --no-groups")
-    if arguments.pose_weight is not None and not arguments.pose_weight >= 0:
-        parser.error(f"--pose-weight must be >= 0, not {arguments.pose_weight}")
+    for flag, value in (("--pose-weight", arguments.pose_weight), ("--cell-reach", arguments.cell_reach),
+                        ("--gamma", arguments.gamma)):
+        if value is not None and not 0 <= value < math.inf:
+            parser.error(f"{flag} must be finite and >= 0, not {value}")
     if arguments.keep_pose is None:  # a weight asked for is a pose to hold
         arguments.keep_pose = "on" if arguments.pose_weight is not None else defaults.keep_pose.lower()
     if arguments.pose_weight is None:
         arguments.pose_weight = defaults.pose_weight
-    if not arguments.gamma >= 0:
-        parser.error(f"--gamma must be >= 0, not {arguments.gamma}")
     if not 0 < arguments.sampling <= 0.5:
         parser.error(f"--sampling must be in (0, 0.5], not {arguments.sampling}")
     return arguments

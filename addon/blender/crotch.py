@@ -1,13 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """A Rigify metarig's legs shortened to the character's crotch (core.leg_tops), found by a ray straight up from
-below the meshes, between the thighs, through Blender's BVH tree over the soup. Up is the metarig's own: its
-object's Z axis, so that a character leaning, with its metarig turned to lean with it, is measured along its body."""
+below the meshes, between the thighs, through Blender's BVH tree over the soup. Up is the metarig's own, along its
+legs (core.leg_tops.legs_up), so that a character leaning with its metarig is measured along its body; where the
+meshes do not stand along it (a metarig lying over a standing character), the legs are left as they are."""
 
 import numpy as np
 from mathutils import Vector
 from mathutils.bvhtree import BVHTree
 
-from ..core.leg_tops import lowered_to_crotch, thigh_heads
+from ..core.leg_tops import legs_up, lowered_to_crotch, meshes_stand, thigh_heads
 from ..core.metarig import leg_bases
 
 
@@ -35,12 +36,6 @@ def between_the_legs(heads, V, up):
     return middle + (0.5 * (along.min() + along.max()) - middle @ left) * left
 
 
-def metarig_up(bones):
-    """The metarig's up in world space: its object's Z axis (core.bones.ArmatureBones.matrix)."""
-    axis = np.asarray(bones.matrix, dtype=np.float64)[:3, 2]
-    return axis / np.linalg.norm(axis)
-
-
 def legs_to_crotch(engine_bones, bones, soup):
     """@param engine_bones fit_bones' bone list, placed (world space)
     @param bones core.bones.ArmatureBones of a Rigify metarig
@@ -50,8 +45,11 @@ def legs_to_crotch(engine_bones, bones, soup):
         return engine_bones, None
     V = soup.face_vertices()
     diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
-    up = metarig_up(bones)
-    middle = between_the_legs(thigh_heads(engine_bones, bases), V, up)
+    up = legs_up(engine_bones, bases)
+    heads = thigh_heads(engine_bones, bases)
+    if up is None or not meshes_stand(V, up, heads[0] - heads[1]):
+        return engine_bones, None
+    middle = between_the_legs(heads, V, up)
     lowered, heights = lowered_to_crotch(engine_bones, bases, first_surface_above(soup, middle, up), diagonal, up)
     if heights is None:
         return engine_bones, None

@@ -15,9 +15,9 @@ _METHODS = (
     ("PAPER", "CVT Energy",
      "Minimise the paper's segment CVT energy with its regularisation (Gamma, Keep Rig Shape)"))
 _BONE_CHOICES = (
-    ("DEFORM", "Deform Bones", "Fit every deform bone but helpers: an FBX leaf bone ('..._end') and, where the "
-                               "meshes are already weighted to the "
-                               "armature, a bone whose group holds less than one vertex's worth follows its parent"),
+    ("DEFORM", "Deform Bones", "Fit every deform bone but helpers, which follow their parents: an FBX leaf bone "
+                               "('..._end'), and where the meshes are already weighted to the armature, a bone "
+                               "whose group holds less than one vertex's worth"),
     ("SELECTED", "Selected Bones", "Fit the selected bones; the other deform bones stay where they are (but the "
                                    "ends they share with selected ones) and are weighted with them"))
 _ALIGN_CHOICES = (
@@ -28,8 +28,9 @@ _ALIGN_CHOICES = (
     ("ON", "On", "Always"),
     ("OFF", "Off", "Never: an armature more than a mesh size away, or over ten times the meshes' size, is refused"))
 _KEEP_POSE_CHOICES = (
-    ("AUTO", "Auto", "Hold the pose of an armature the meshes are already weighted to (it was made for them, and "
-                     "Align First's Auto then moves it into them as a whole first); let a template's limbs turn"),
+    ("AUTO", "Auto", "Hold the pose of an armature the meshes are already bound and weighted to (it was made for "
+                     "them, and Align First's Auto then moves it into them as a whole first); let a template's limbs "
+                     "turn"),
     ("ON", "On", "Hold the pose: for a rig that already stands as the character does"),
     ("OFF", "Off", "Let the limbs turn into the character's pose: for a template in another pose"))
 _SEGMENTATIONS = (

@@ -139,7 +139,9 @@ def read_bones(armature, meshes=()):
         selected=[bone_selected(armature, bone) for bone in bones],
         matrix=np.array(armature.matrix_world, dtype=np.float64),
         group_weights=group_weights(meshes, {bone.name for bone in bones}),
-        rigify_types=rigify_types(armature), rigify_generated=armature.data.get("rig_id") is not None)
+        rigify_types=rigify_types(armature), rigify_generated=armature.data.get("rig_id") is not None,
+        bound=any(obj.parent == armature or any(modifier.type == 'ARMATURE' and modifier.object == armature
+                                                for modifier in obj.modifiers) for obj in meshes))
 
 
 def rigify_types(armature):

@@ -47,6 +47,7 @@ class ArmatureBones:
     rigify_types: dict = field(default_factory=dict)  # bone name -> its Rigify rig type, for the bones that start
                                                       # a rig of a Rigify metarig (absent for other armatures)
     rigify_generated: bool = False  # the rig Rigify generated from a metarig (its bones are driven by its controls)
+    bound: bool = False  # some of the meshes deform by this armature (an Armature modifier) or are its children
 
     def is_metarig(self):
         return bool(self.rigify_types)
@@ -78,12 +79,23 @@ class ArmatureBones:
             return self.connected[i] or np.linalg.norm(self.heads[i] - self.tails[j]) <= \
                 1e-3 * np.linalg.norm(self.tails[j] - self.heads[j])
 
-        def marker(name):  # children before parents: a chain's markers are a handful of bones
+        def depth(name):
+            steps = 0
+            while self.parents[index[name]] in index and steps <= len(self.names):  # (a cycle Blender never has)
+                name, steps = self.parents[index[name]], steps + 1
+            return steps
+        helpers = set(self.helpers())
+        marker = {}
+        for name in sorted(self.names, key=depth, reverse=True):  # children before their parents
             i = index[name]
-            return (self.deform[i] and self.parents[i] in index and name.lower().endswith(LEAF_END_SUFFIX)
-                    and at_parents_tail(i) and self.group_weights.get(name, 0) < HELPER_WEIGHT
-                    and all(marker(child) for child in children[name]))
-        return [name for name in self.names if marker(name)]
+            marker[name] = bool(self.deform[i] and self.parents[i] in index and name not in helpers
+                                and name.lower().endswith(LEAF_END_SUFFIX) and at_parents_tail(i)
+                                and self.group_weights.get(name, 0) < HELPER_WEIGHT
+                                and all(marker[child] for child in children[name]))
+        found = [name for name in self.names if marker[name]]
+        # a rig of nothing else keeps them: they are its bones
+        fitted = [name for name, d in zip(self.names, self.deform) if d and name not in helpers]
+        return found if len(found) < len(fitted) else []
 
     def left_out(self, which):
         """The deform bones the fit leaves out: the helpers and Rigify's heel pivots, but those the user selected

@@ -24,7 +24,11 @@ CROTCH_REACH = 0.03
 # lie at 40-90% of that height, the Banana's at 15% (the ray meets its curled body below its legs).
 LOWEST_CROTCH = 0.35
 
-WORLD_UP = (0.0, 0.0, 1.0)  # the up of a metarig whose object is not turned (crotch.py takes the object's own Z)
+WORLD_UP = (0.0, 0.0, 1.0)
+
+# The meshes stand along the metarig's up if their extent along it is at least this share of their largest extent
+# across it (a T-posed human: about 1; a metarig lying over a standing character: its up is the character's depth).
+STANDING_EXTENT = 0.5
 
 
 def thigh_heads(bones, leg_bases):
@@ -33,6 +37,30 @@ def thigh_heads(bones, leg_bases):
     @return their heads, #legs by 3"""
     by_name = {bone["name"]: bone for bone in bones}
     return np.array([by_name[name]["head"] for name in leg_bases], dtype=np.float64)
+
+
+def legs_up(bones, leg_bases):
+    """The metarig's own up: from its ankles (each thigh's connected child's tail: the shin's) to its thigh heads,
+    over the legs; None where they coincide. It holds however the metarig stands: turned or leaning as an object, its
+    rotation applied, mirrored by a negative scale (its object's Z then points down). The metarig's knees bend a
+    little forward; its ankles lie under its hips."""
+    ankles = []
+    for name in leg_bases:
+        shin = next((bone for bone in bones if bone.get("parent") == name and bone.get("connected")), None)
+        ankles.append(shin["tail"] if shin is not None else next(b["tail"] for b in bones if b["name"] == name))
+    up = thigh_heads(bones, leg_bases).mean(axis=0) - np.mean(np.asarray(ankles, dtype=np.float64), axis=0)
+    length = np.linalg.norm(up)
+    return up / length if length > 0 else None
+
+
+def meshes_stand(vertices, up, left):
+    """Whether the meshes stand along `up` (STANDING_EXTENT), `left` a direction across it."""
+    left = np.asarray(left, dtype=np.float64) - np.dot(left, up) * up
+    if not np.linalg.norm(left) > 0:
+        return True
+    left /= np.linalg.norm(left)
+    extents = [np.ptp(vertices @ axis) for axis in (up, left, np.cross(up, left))]
+    return extents[0] >= STANDING_EXTENT * max(extents[1:])
 
 
 def legs_stand(bones, leg_bases, up=WORLD_UP):

@@ -154,3 +154,22 @@ def test_a_bone_that_only_looks_like_a_chains_end_is_fitted(change):
             names=["root_end"], parents=[None], heads=np.zeros((1, 3)), tails=np.ones((1, 3)), connected=[False],
             deform=[True], selected=[False], matrix=np.eye(4))
     assert bones.leaf_ends() == [] and all(b["fit"] for b in bones.engine_bones("DEFORM"))
+
+
+def test_a_long_chain_of_end_markers_and_a_rig_of_nothing_else():
+    """Found without recursion (a chain of 600 '_end' bones had raised RecursionError); a rig whose only deform
+    bones are such markers fits them; a helper is named as a helper alone."""
+    count = 600
+    names = ["root"] + [f"b{k}_end" for k in range(count)]
+    heads = np.array([[0, 0, k] for k in range(count + 1)], dtype=np.float64)
+    long_chain = bones_module.ArmatureBones(
+        names=names, parents=[None] + names[:-1], heads=heads, tails=heads + [0, 0, 1],
+        connected=[False] + [True] * count, deform=[True] * (count + 1), selected=[False] * (count + 1),
+        matrix=np.eye(4))
+    assert long_chain.leaf_ends() == names[1:]
+    long_chain.deform[0] = False
+    fitted = [b for b in long_chain.engine_bones("DEFORM") if b["fit"] and b["deform"]]
+    assert long_chain.leaf_ends() == [] and len(fitted) == count
+    bones = chain_with_leaf("Head_end", connected=True)
+    bones.group_weights = {"root": 50.0, "Head_end": 0.5}
+    assert bones.helpers() == ["Head_end"] and bones.leaf_ends() == []

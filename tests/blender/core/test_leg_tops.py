@@ -54,6 +54,34 @@ def test_a_turned_metarig_is_remapped_along_its_own_up():
     assert not np.allclose(wrong[0]["head"], lowered[0]["head"])
 
 
+def chained(bones):
+    """The shins as the thighs' connected children, as fit_bones' bone list has them."""
+    return [dict(b, parent=b["name"].replace("shin", "thigh"), connected=True) if b["name"].startswith("shin") else b
+            for b in bones]
+
+
+def test_the_metarigs_up_runs_from_its_ankles_to_its_thigh_heads_however_it_stands():
+    c, s = np.cos(0.5), np.sin(0.5)
+    for turn in (np.eye(3), np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]]), np.diag([-1.0, 1.0, 1.0])):  # a mirror too
+        bones = [dict(b, head=list(turn @ b["head"]), tail=list(turn @ b["tail"])) for b in chained(legs_and_spine())]
+        assert np.allclose(leg_tops.legs_up(bones, ["thigh.L", "thigh.R"]), turn @ [0, 0, 1])
+    upside_down = [dict(b, head=[b["head"][0], 0, -b["head"][2]], tail=[b["tail"][0], 0, -b["tail"][2]])
+                   for b in chained(legs_and_spine())]
+    assert np.allclose(leg_tops.legs_up(upside_down, ["thigh.L", "thigh.R"]), [0, 0, -1])
+    no_shins = [b for b in legs_and_spine() if not b["name"].startswith("shin")]  # the thighs' own tails
+    assert np.allclose(leg_tops.legs_up(no_shins, ["thigh.L", "thigh.R"]), [0, 0, 1])
+    flat = [dict(b, tail=b["head"]) if b["name"].startswith("thigh") else b for b in no_shins]
+    assert leg_tops.legs_up(flat, ["thigh.L", "thigh.R"]) is None
+
+
+def test_the_meshes_stand_along_up_unless_it_runs_through_their_depth():
+    rng = np.random.default_rng(1)
+    standing = rng.uniform([-1, -0.2, 0], [1, 0.2, 2], size=(500, 3))  # a T-pose: wide and tall, shallow
+    assert leg_tops.meshes_stand(standing, np.array([0, 0, 1.0]), [1, 0, 0])
+    assert not leg_tops.meshes_stand(standing, np.array([0, 1.0, 0]), [1, 0, 0])  # a metarig lying on its back
+    assert leg_tops.meshes_stand(standing, np.array([0, 0, 1.0]), [0, 0, 1])  # no direction across: no judgement
+
+
 def test_legs_that_reach_no_higher_or_no_crotch_stay():
     bones = legs_and_spine()
     assert leg_tops.lowered_to_crotch(bones, ["thigh.L", "thigh.R"], crotch=0.98, diagonal=2.0) == (bones, None)

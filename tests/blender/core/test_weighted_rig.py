@@ -11,12 +11,13 @@ options = module("core.options")
 weighted_rig = module("core.weighted_rig")
 
 
-def chain(group_weights):
-    """Three deform bones in a chain, with the meshes' group weights summed per bone (absent: no group)."""
+def chain(group_weights, bound=True):
+    """Three deform bones in a chain, with the meshes' group weights summed per bone (absent: no group), the meshes
+    bound to it or not."""
     return bones_module.ArmatureBones(
         names=["hips", "spine", "head"], parents=[None, "hips", "spine"], heads=np.zeros((3, 3)),
         tails=np.ones((3, 3)), connected=[False, True, True], deform=[True] * 3, selected=[True] * 3,
-        matrix=np.eye(4), group_weights=group_weights)
+        matrix=np.eye(4), group_weights=group_weights, bound=bound)
 
 
 WEIGHTED = {"hips": 40.0, "spine": 25.5, "head": 80.0}
@@ -38,6 +39,22 @@ def test_a_template_lets_its_limbs_turn_and_is_placed_only_where_it_stands_off(g
     chosen, notes, align_note = weighted_rig.weighted_rig_options("Armature", template, options.FitOptions())
     assert (chosen.keep_pose, chosen.align, notes, align_note) == ("OFF", "AUTO", [], None)
     assert chosen.engine_arguments()["pose_weight"] == 0.0
+
+
+@pytest.mark.parametrize("change", ["not bound", "paper", "weight 0"])
+def test_a_rig_is_held_only_where_the_meshes_are_bound_to_it_and_a_pose_weight_holds_it(change):
+    """Meshes weighted to another armature of the same bones' names (not bound to this one); the paper's energy,
+    which holds no pose; a pose weight of 0, which holds nothing."""
+    bones = chain(WEIGHTED, bound=change != "not bound")
+    chosen = options.FitOptions(model="PAPER" if change == "paper" else "CENTRING",
+                                pose_weight=0.0 if change == "weight 0" else 1.0)
+    chosen, notes, align_note = weighted_rig.weighted_rig_options("Armature", bones, chosen)
+    assert (chosen.keep_pose, chosen.align, notes, align_note) == ("OFF", "AUTO", [], None)
+
+
+def test_an_unknown_keep_pose_is_named():
+    with pytest.raises(module("core.errors").FitError, match="Keep Pose must be one of AUTO, ON, OFF, not 'on'"):
+        weighted_rig.weighted_rig_options("Armature", chain(WEIGHTED), options.FitOptions(keep_pose="on"))
 
 
 def test_the_users_choices_stay():

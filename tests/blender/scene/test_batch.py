@@ -86,6 +86,7 @@ def test_batch_all_from_the_installed_addon(chick_file, tmp_path, addon):
 
 
 @pytest.mark.parametrize("arguments, held, auto", [([], True, True), (["--keep-pose", "off"], False, False),
+                                                   (["--keep-pose", "OFF"], False, False),
                                                    (["--pose-weight", "2"], True, False)])
 def test_batch_holds_the_pose_of_a_rig_its_meshes_are_weighted_to(chick_file, tmp_path, arguments, held, auto):
     """Keep Pose's Auto (core.weighted_rig): the Chick's mesh is weighted to its rig, so by default the pose is held
@@ -95,8 +96,8 @@ def test_batch_holds_the_pose_of_a_rig_its_meshes_are_weighted_to(chick_file, tm
     completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", *arguments, "--report", report)
     assert completed.returncode == 0, completed.stderr
     warnings = json.loads(report.read_text())["armatures"][0]["warnings"]
-    assert any(w.startswith("Keep Pose (Auto): the meshes are weighted to 'Armature'") for w in warnings) == auto
-    assert any(w.startswith("Align First (Auto): the meshes are weighted to 'Armature'") for w in warnings) == held
+    assert any(w.startswith("Keep Pose (Auto): the meshes are bound and weighted to 'Armature'") for w in warnings) == auto
+    assert any(w.startswith("Align First (Auto): the meshes are bound and weighted to 'Armature'") for w in warnings) == held
 
 
 @pytest.mark.parametrize("arguments, message", [
@@ -104,8 +105,10 @@ def test_batch_holds_the_pose_of_a_rig_its_meshes_are_weighted_to(chick_file, tm
     (["--armature", "Nope"], "no object 'Nope'"),
     (["--armature", "Icosphere"], "'Icosphere' is not an armature"),
     (["--armature", "Armature", "--mesh", "Armature"], "'Armature' is not a mesh"),
-    (["--armature", "Armature", "--gamma", "-1"], "--gamma must be >= 0"),
-    (["--armature", "Armature", "--pose-weight", "-1"], "--pose-weight must be >= 0"),
+    (["--armature", "Armature", "--gamma", "-1"], "--gamma must be finite and >= 0, not -1.0"),
+    (["--armature", "Armature", "--pose-weight", "-1"], "--pose-weight must be finite and >= 0, not -1.0"),
+    (["--armature", "Armature", "--pose-weight", "inf"], "--pose-weight must be finite and >= 0, not inf"),
+    (["--armature", "Armature", "--cell-reach", "nan"], "--cell-reach must be finite and >= 0, not nan"),
     (["--armature", "Armature", "--keep-pose", "maybe"], "argument --keep-pose: invalid choice: 'maybe'"),
     (["--armature", "Armature", "--bogus"], "unrecognized arguments: --bogus"),
     (["--armature", "Armature", "--weights-only", "--no-groups"], "--weights-only writes vertex groups only"),

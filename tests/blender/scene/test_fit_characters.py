@@ -87,29 +87,35 @@ def test_the_defaults_hold_and_align_a_rig_the_meshes_are_weighted_to(name, empt
     """Keep Pose's Auto (core.weighted_rig): the character's own rig, moved away, is weighted to by its meshes, so
     the defaults hold its pose and take Align First, exactly as Keep Pose On and Align First On do, and bring it
     much closer than letting its limbs turn (measured: Chick 0.30% against 2.39% of the diagonal, Horse 1.67%
-    against 4.90%, Male_Casual 0.53% against 1.72%). Without its groups the same rig is a template."""
-    def fitted(options, groups=True):
+    against 4.90%, Male_Casual 0.53% against 1.72%). Without its groups the same rig is a template, and so is a copy
+    of it, whose bones' names the groups bear but to which the meshes are not bound."""
+    def fitted(options, groups=True, copy=False):
         for obj in list(bpy.data.objects):
             bpy.data.objects.remove(obj)
         armature, meshes, reference, weighted = bs.displaced_character(bs.character(name))
         if not groups:
             for obj in meshes:
                 obj.vertex_groups.clear()
+        if copy:
+            armature = armature.copy()
+            armature.data = armature.data.copy()
+            bpy.context.collection.objects.link(armature)
         diagonal = np.linalg.norm(np.subtract(*bs.bbox(bs.world_vertices(meshes)[0])))
         entry, _ = addon.blender.pipeline.fit(bpy.context, armature, meshes, addon.core.options.FitOptions(**options))
         ends = bs.world_ends(armature, weighted)
         return entry, ends, bs.mean_joint_error(ends, reference) / diagonal
 
     entry, ends, auto = fitted({})
-    assert any(w.startswith("Keep Pose (Auto): the meshes are weighted to") for w in entry["warnings"])
-    assert any(w.startswith("Align First (Auto): the meshes are weighted to") for w in entry["warnings"])
+    assert any(w.startswith("Keep Pose (Auto): the meshes are bound and weighted to") for w in entry["warnings"])
+    assert any(w.startswith("Align First (Auto): the meshes are bound and weighted to") for w in entry["warnings"])
     _, held_ends, _ = fitted(dict(keep_pose="ON", align="ON"))
     assert all(np.array_equal(ends[bone][k], held_ends[bone][k]) for bone in ends for k in (0, 1))
     _, _, turned = fitted(dict(keep_pose="OFF"))
     print(f"{name}: Keep Pose Auto {100 * auto:.2f}%, Off {100 * turned:.2f}% of the diagonal")
     assert auto < 0.6 * turned and auto < 0.025
-    entry, _, _ = fitted({}, groups=False)
-    assert not any(w.startswith(("Keep Pose", "Align First")) and "weighted to" in w for w in entry["warnings"])
+    for template in (dict(groups=False), dict(copy=True)):
+        entry, _, _ = fitted({}, **template)
+        assert not any(w.startswith(("Keep Pose", "Align First")) and "weighted to" in w for w in entry["warnings"])
 
 
 @pytest.mark.parametrize("groups", [True, False])

@@ -323,15 +323,17 @@ def test_a_quadruped_metarig_is_aligned_first_and_its_legs_come_to_the_artists(e
     assert after < 0.85 * before
 
 
-@pytest.mark.parametrize("aside, lean", [(0.0, 0.0), (0.03, 0.0), (0.0, 0.5)])
-def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty_scene, aside, lean):
+@pytest.mark.parametrize("aside, lean, applied", [(0.0, 0.0, False), (0.03, 0.0, False), (0.0, 0.5, False),
+                                                  (0.0, 0.5, True)])
+def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty_scene, aside, lean, applied):
     """The bundled human with its legs squashed to half their length, the metarig scaled to its height: the
     metarig's hips then stand at the character's belly, and the centring keeps them there. Its thighs' heads are
     lowered to 3% of the diagonal above the crotch before the fit (core.leg_tops), and the fitted hips end near the
     squashed artist's (Quaternius's hips lie at the crotch). The same with the metarig placed 3% of the diagonal to
     one side (the ray between its thighs met the inner thigh there, and missed further out), and with the character
-    and its metarig leaning 0.5 rad forward as objects (measured along the metarig's own up, its object's Z: along
-    the world's, the ray rose through the leaning body from where the crotch is not)."""
+    and its metarig leaning 0.5 rad forward as objects, their rotations applied or not (measured along the
+    metarig's own up, from its ankles to its hips: along the world's, the ray rose through the leaning body from
+    where the crotch is not)."""
     armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
     ends = bs.world_ends(armature)
     floor = bs.world_vertices(meshes)[0][:, 2].min()
@@ -346,6 +348,9 @@ def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty
     turn = mathutils.Matrix.Rotation(lean, 4, 'X')  # about the world's origin, where the character stands
     for obj in (body, metarig):
         obj.matrix_world = turn @ obj.matrix_world
+    if applied:
+        bs.select([body, metarig], metarig)
+        bpy.ops.object.transform_apply(location=False, rotation=True, scale=False)
     bpy.context.view_layer.update()
     up = np.array(turn.to_3x3() @ mathutils.Vector((0, 0, 1)))
 
@@ -361,6 +366,18 @@ def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty
     V, T = bs.world_vertices([body])
     points = np.array([end for name in ("thigh.L", "shin.L", "foot.L") for end in ends[name]])
     assert (bs.winding_numbers(points, V, T) > 0.5).all()  # the legs in the legs
+
+
+def test_a_metarig_lying_over_a_standing_character_keeps_its_legs(empty_scene, addon):
+    """The metarig turned onto its back over the standing bundled human (squashed legs): its up runs through the
+    character's depth, so the legs' rule is not applied (along that up it had stretched the legs across the body)."""
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN, legs=0.5)
+    centre = mathutils.Vector(np.mean(bs.bbox(bs.world_vertices([body])[0]), axis=0))
+    metarig.matrix_world = (mathutils.Matrix.Translation(centre) @ mathutils.Matrix.Rotation(np.pi / 2, 4, 'X') @
+                            mathutils.Matrix.Translation(-centre) @ metarig.matrix_world)
+    bpy.context.view_layer.update()
+    prepared = addon.blender.pipeline.prepare(bpy.context, metarig, [body], addon.core.options.FitOptions())
+    assert not any("shortened to the crotch" in note for note in prepared.notes)
 
 
 def test_a_metarigs_bones_not_selected_are_not_stretched_to_the_crotch(empty_scene):

@@ -72,6 +72,11 @@ def prepare(context, armature, meshes, options):
 
     placement = first_placement(options.align if options.move_bones else "OFF", rig, soup.face_vertices(),
                                 faces_across)
+    if placement.moves() and any(bone["fixed"] for bone in engine_bones):
+        # Selected Bones keeps the others where they are, and they stand off the meshes: placing the rig on their box
+        # would move them (10% of the diagonal, a fuzz run), and a fit that keeps them would fit nothing
+        raise FitError(f"'{armature.name}' stands off the meshes, and Selected Bones keeps its other bones where "
+                       f"they are: place it on the character first, or fit Deform Bones")
     engine_bones = placed_bones(placement)
     notes += [placement.note] if placement.note else []
     if align_note is not None and not placement.align:  # a rig held in its pose is moved as a whole first

@@ -27,6 +27,10 @@ class FirstPlacement:
     to: tuple = (0.0, 0.0, 0.0)
     note: str = None         # for the report
 
+    def moves(self):
+        """Whether it places the armature anywhere but where it stands."""
+        return self.scale != 1.0 or tuple(self.origin) != tuple(self.to)
+
     def placed(self, point):
         return [float(c) for c in np.asarray(self.to) + self.scale * (np.asarray(point, dtype=np.float64) -
                                                                      np.asarray(self.origin))]

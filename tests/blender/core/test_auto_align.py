@@ -26,7 +26,7 @@ def placed(scale, shift=(0, 0, 0)):
 ])
 def test_auto_places_on_the_box_only_an_armature_clearly_off(joints, moved):
     placement = auto_align.first_placement("AUTO", joints, BOX)
-    assert not placement.align and (placement.note is not None) == moved
+    assert not placement.align and (placement.note is not None) == moved == placement.moves()
     ends = np.array([placement.placed(point) for point in joints])
     if moved:
         assert placement.note.startswith("Align First (Auto): the armature was ")

@@ -113,6 +113,21 @@ def test_an_armature_far_from_the_character(chick):
     assert within(ends, *bs.bbox(bs.world_vertices(meshes)[0])) == list(ends)
 
 
+def test_selected_bones_of_an_armature_off_the_character(chick):
+    """Auto would place an armature standing clearly off the meshes on their box first, moving the bones Selected
+    Bones keeps where they are (10% of the diagonal, a fuzz run): refused, naming why."""
+    armature, meshes = chick
+    for mesh in meshes:
+        mesh.parent = None
+        mesh.matrix_world.translation.x += 2 * max(mesh.dimensions)
+    bpy.context.view_layer.update()
+    for bone in armature.data.bones:
+        bone.select = False
+    next(bone for bone in armature.data.bones if bone.use_deform).select = True
+    fails_unchanged(armature, meshes, "stands off the meshes, and Selected Bones keeps its other bones where they are",
+                    bones='SELECTED')
+
+
 def test_an_engine_failure(chick, addon, monkeypatch):
     armature, meshes = chick
 

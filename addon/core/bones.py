@@ -115,11 +115,10 @@ class ArmatureBones:
         """Report lines naming the deform bones that the fit leaves out."""
         left_out = self.left_out(which)
         notes = []
+        kept = "not fitted (they follow their parents)" if moving else "given no group"
         if left_out["helpers"]:
-            kept = "not fitted (they follow their parents)" if moving else "given no group"
             notes.append(f"{kept}, weighted by less than one vertex's worth: {', '.join(left_out['helpers'])}")
         if left_out["leaf ends"]:
-            kept = "not fitted (they follow their parents)" if moving else "given no group"
             notes.append(f"{kept}, leaf bones marking where a chain ends: {', '.join(left_out['leaf ends'])}")
         if left_out["heel pivots"]:
             notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): "

@@ -43,7 +43,7 @@ def parse_arguments(argv, defaults):
     parser.add_argument("--weights-only", action="store_true",
                         help="keep the bones where they are and only weight the meshes to them (in place of "
                              "Automatic Weights; e.g. the rig Rigify generated from a fitted metarig)")
-    parser.add_argument("--model", choices=("centring", "paper"), default="centring",
+    parser.add_argument("--model", choices=("centring", "paper"), type=str.lower, default="centring",
                         help="centring: centre the bones keeping the rig's shape (default); paper: the CVT energy")
     parser.add_argument("--keep-pose", choices=("auto", "on", "off"), type=str.lower,
                         help="centring: hold the rig's pose as a whole (on), or let its limbs turn (off); auto (the "
@@ -93,6 +93,10 @@ def parse_arguments(argv, defaults):
                         ("--gamma", arguments.gamma)):
         if value is not None and not 0 <= value < math.inf:
             parser.error(f"{flag} must be finite and >= 0, not {value}")
+    if arguments.pose_weight is not None and (arguments.keep_pose == "off" or arguments.weights_only or
+                                              arguments.model == "paper"):
+        parser.error("--pose-weight holds the centring fit's pose: it goes with neither --keep-pose off, "
+                     "--weights-only nor --model paper")
     if arguments.keep_pose is None:  # a weight asked for is a pose to hold
         arguments.keep_pose = "on" if arguments.pose_weight is not None else defaults.keep_pose.lower()
     if arguments.pose_weight is None:

@@ -109,6 +109,8 @@ def test_batch_holds_the_pose_of_a_rig_its_meshes_are_weighted_to(chick_file, tm
     (["--armature", "Armature", "--pose-weight", "-1"], "--pose-weight must be finite and >= 0, not -1.0"),
     (["--armature", "Armature", "--pose-weight", "inf"], "--pose-weight must be finite and >= 0, not inf"),
     (["--armature", "Armature", "--cell-reach", "nan"], "--cell-reach must be finite and >= 0, not nan"),
+    (["--armature", "Armature", "--pose-weight", "2", "--keep-pose", "off"], "--pose-weight holds the centring fit's"),
+    (["--armature", "Armature", "--pose-weight", "2", "--model", "paper"], "it goes with neither --keep-pose off"),
     (["--armature", "Armature", "--keep-pose", "maybe"], "argument --keep-pose: invalid choice: 'maybe'"),
     (["--armature", "Armature", "--bogus"], "unrecognized arguments: --bogus"),
     (["--armature", "Armature", "--weights-only", "--no-groups"], "--weights-only writes vertex groups only"),

@@ -96,8 +96,9 @@ def test_batch_holds_the_pose_of_a_rig_its_meshes_are_weighted_to(chick_file, tm
     completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", *arguments, "--report", report)
     assert completed.returncode == 0, completed.stderr
     warnings = json.loads(report.read_text())["armatures"][0]["warnings"]
-    assert any(w.startswith("Keep Pose (Auto): the meshes are bound and weighted to 'Armature'") for w in warnings) == auto
-    assert any(w.startswith("Align First (Auto): the meshes are bound and weighted to 'Armature'") for w in warnings) == held
+    said = "the meshes are bound and weighted to 'Armature'"
+    assert any(w.startswith(f"Keep Pose (Auto): {said}") for w in warnings) == auto
+    assert any(w.startswith(f"Align First (Auto): {said}") for w in warnings) == held
 
 
 @pytest.mark.parametrize("arguments, message", [

@@ -13,7 +13,8 @@ from ..core.bones import ArmatureBones
 from ..core.errors import FitError
 from ..core.fit_job import FitJob
 from ..core.groups import check_shared_data, group_members
-from ..core.metarig import metarig_options
+from ..core.arm_tops import arms_to_shoulders
+from ..core.metarig import arm_bases, leg_bases, metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
 from ..core.summary import report_entry, summary_line
@@ -86,6 +87,10 @@ def prepare(context, armature, meshes, options):
         # (bones kept where they are, Selected Bones' others, are not stretched either)
         engine_bones, note = legs_to_crotch(engine_bones, bones, soup)
         notes += [note] if note else []
+        engine_bones, moved = arms_to_shoulders(engine_bones, arm_bases(bones), leg_bases(bones), soup.V, soup.T)
+        if moved is not None:
+            notes.append(f"Rigify metarig: its arms were moved to the shoulders found in the meshes, the upper arms' "
+                         f"heads by {moved:.4g} on average")
     notes += other_armature_notes(armature, meshes) if options.bind else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, align=placement.align, notes=notes)
@@ -140,7 +145,8 @@ def apply(context, prepared, result):
         soup = prepared.soup
         members = [group_members(part_bones, part_weights, result["bone_names"], options.group_prefix)
                    for part_bones, part_weights in zip(soup.labels_of(bones), soup.labels_of(weights))]
-        check_shared_data([obj.name for obj in prepared.meshes], [obj.data.name_full for obj in prepared.meshes], members)
+        check_shared_data([obj.name for obj in prepared.meshes], [obj.data.name_full for obj in prepared.meshes],
+                          members)
     locked = locked_group_notes(prepared.meshes, members) if members is not None else []
     snapshot = Snapshot(prepared.armature, prepared.meshes)
     try:

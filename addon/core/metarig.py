@@ -13,6 +13,9 @@ from .errors import FitError
 # the back of the foot on the floor, not a bone that deforms. Fitted, it would be centred in the heel.
 RIGIFY_LEG = "limbs.leg"
 
+# Rigify's arm rig, on the upper arm (core.arm_tops moves each arm to the character's shoulder).
+RIGIFY_ARM = "limbs.arm"
+
 # Rigify's quadruped limbs. A quadruped metarig (Rigify's basic quadruped, horse, wolf, cat) stands in a dog's
 # proportions, not the animal's: Align First finds its scale in the meshes, and where Auto left it as placed (or only
 # placed it on their box), the fit could not stretch its legs or turn its spine. Measured in the 16 four-legged rigs
@@ -53,6 +56,13 @@ def leg_bases(bones):
 
     @param bones core.bones.ArmatureBones"""
     return [name for name in bones.names if bones.rigify_types.get(name) == RIGIFY_LEG]
+
+
+def arm_bases(bones):
+    """The bones that start a Rigify arm (the upper arms), in the armature's order.
+
+    @param bones core.bones.ArmatureBones"""
+    return [name for name in bones.names if bones.rigify_types.get(name) == RIGIFY_ARM]
 
 
 def heel_pivots(bones):

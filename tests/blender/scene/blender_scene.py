@@ -119,25 +119,30 @@ def displaced_character(path):
     return armature, meshes, reference, weighted
 
 
-def human_with_metarig(path, add_metarig="armature_basic_human_metarig_add", legs=1.0):
+def human_with_metarig(path, add_metarig="armature_basic_human_metarig_add", legs=1.0, head=1.0):
     """A human's mesh alone (its own rig deleted) and Rigify's basic human metarig (Rigify enabled; or the one
     add_metarig, an operator of bpy.ops.object, adds) scaled to its height, standing where it stands, transforms
     applied, the bones that become DEF- bones selected. With legs, the mesh's legs (below its artist's hips) are
-    first squashed by that factor along z, the body above them lowered with them.
+    first squashed by that factor along z, the body above them lowered with them; with head, the mesh above its
+    artist's neck is stretched by that factor along z, from there up.
     @return (metarig, body)"""
     armature, meshes = import_fbx(path)
     body = meshes[0]
     body.modifiers.clear()
-    hips = np.mean([ends[0][2] for name, ends in world_ends(armature).items() if name.startswith("UpperLeg")])
+    ends = world_ends(armature)
+    hips = np.mean([pair[0][2] for name, pair in ends.items() if name.startswith("UpperLeg")])
+    neck = ends["Neck"][0][2] if head != 1.0 else None
     body.parent = None
     bpy.data.objects.remove(armature)
     bpy.context.view_layer.update()
-    if legs != 1.0:
+    if legs != 1.0 or head != 1.0:
         select([body], body)
         bpy.ops.object.transform_apply(location=True, rotation=True, scale=True)
         floor = min(vertex.co.z for vertex in body.data.vertices)
         for vertex in body.data.vertices:
             z = vertex.co.z
+            if head != 1.0 and z > neck:
+                z = neck + (z - neck) * head
             vertex.co.z = floor + (z - floor) * legs if z < hips else z - (hips - floor) * (1 - legs)
         body.data.update()
     low, high = bbox(world_vertices([body])[0])

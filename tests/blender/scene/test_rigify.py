@@ -368,16 +368,56 @@ def test_a_metarigs_legs_are_shortened_to_a_short_legged_characters_crotch(empty
     assert (bs.winding_numbers(points, V, T) > 0.5).all()  # the legs in the legs
 
 
+def test_a_metarigs_arms_are_moved_to_a_big_headed_characters_shoulders(empty_scene, addon):
+    """The bundled human with its head stretched to three times its height, the metarig scaled to the new height:
+    the metarig's shoulders then stand in the neck, far above the arms (the Aliens' and the fruit's case). Before the
+    fit its arms are moved to the shoulders found in the meshes, its spine stretched to them (core.arm_tops), and the
+    fitted upper arms' heads end near the artist's, the elbows and hands in the arms; without the stretch, the
+    metarig is left to the fit as it was."""
+    armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
+    artist = bs.world_ends(armature)
+    for obj in [armature, *meshes]:
+        bpy.data.objects.remove(obj)
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN, head=3.0)
+    low, high = bs.bbox(bs.world_vertices([body])[0])
+    diagonal = np.linalg.norm(high - low)
+
+    def off(ends, side):  # the metarig's upper arm's head from the artist's, in diagonals
+        return np.linalg.norm(ends[f"upper_arm.{side}"][0] - artist[f"UpperArm.{side}"][0]) / diagonal
+    start = bs.world_ends(metarig)
+    assert min(off(start, side) for side in "LR") > 0.1
+    prepared = addon.blender.pipeline.prepare(bpy.context, metarig, [body], addon.core.options.FitOptions())
+    assert any("arms were moved to the shoulders" in note for note in prepared.notes), prepared.notes
+    bs.select([body, metarig], metarig)
+    assert bpy.ops.object.cvt_fit_armature() == {"FINISHED"}
+    ends = bs.world_ends(metarig)
+    print("upper arms' heads from the artist's: " + ", ".join(f"{100 * off(start, s):.1f}% -> "
+                                                               f"{100 * off(ends, s):.1f}%" for s in "LR"))
+    for side in "LR":
+        assert off(ends, side) < 0.03, side
+    V, T = bs.world_vertices([body])
+    points = np.array([end for side in "LR" for name in ("upper_arm", "forearm", "hand")
+                       for end in ends[f"{name}.{side}"]])
+    assert (bs.winding_numbers(points, V, T) > 0.5).all()  # the arms in the arms
+
+    for obj in (metarig, body):
+        bpy.data.objects.remove(obj)
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
+    prepared = addon.blender.pipeline.prepare(bpy.context, metarig, [body], addon.core.options.FitOptions())
+    assert not any("arms were moved" in note for note in prepared.notes)
+
+
 def test_a_metarig_lying_over_a_standing_character_keeps_its_legs(empty_scene, addon):
     """The metarig turned onto its back over the standing bundled human (squashed legs): its up runs through the
-    character's depth, so the legs' rule is not applied (along that up it had stretched the legs across the body)."""
+    character's depth, so the legs' rule is not applied (along that up it had stretched the legs across the body),
+    nor the arms'."""
     metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN, legs=0.5)
     centre = mathutils.Vector(np.mean(bs.bbox(bs.world_vertices([body])[0]), axis=0))
     metarig.matrix_world = (mathutils.Matrix.Translation(centre) @ mathutils.Matrix.Rotation(np.pi / 2, 4, 'X') @
                             mathutils.Matrix.Translation(-centre) @ metarig.matrix_world)
     bpy.context.view_layer.update()
     prepared = addon.blender.pipeline.prepare(bpy.context, metarig, [body], addon.core.options.FitOptions())
-    assert not any("shortened to the crotch" in note for note in prepared.notes)
+    assert not any("shortened to the crotch" in note or "arms were moved" in note for note in prepared.notes)
 
 
 def test_a_metarigs_bones_not_selected_are_not_stretched_to_the_crotch(empty_scene):

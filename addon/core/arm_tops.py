@@ -16,11 +16,13 @@ upper arms' heads lie more than SHOULDER_REACH from those points (`arms_to_shoul
 every bone below it) is scaled about its head, so that the chain of its upper arm, forearm and hand spans ARM_SHARE
 of the arm found, and moved there, the shoulder bone's tail with it; the rest of the metarig above its hips is
 stretched along the vertical, piecewise linearly, so that its shoulders' height goes to the arms': the hips stay, the
-top stays. Where no arm is found on either side (arms hanging down, a body as wide as the arms reach), nothing moves;
-nor where the shoulders found lie below the hips or above the top (a metarig lying over a standing character).
-Measured over the 33 (tools/metarig_cases.py): mean J 3.46% -> 2.82% of the diagonal, the 11 of other proportions
-6.51% -> 4.58% (the Peach 10.61% -> 2.97%, the Pineapple 6.71% -> 1.95%), the 22 of human proportions not moved; as
-Rigify adds it, 3.76% -> 2.99%."""
+top stays, and the neck keeps the torso's scale up to the head bone's head (the bone that ends highest), which alone
+reaches the rest of the way to the top (a big head is what is big). Where no arm is found on either side (arms
+hanging down, a body as wide as the arms reach), nothing moves; nor where the shoulders found lie below the hips or
+above the top (a metarig lying over a standing character).
+Measured over the 33 (tools/metarig_cases.py): mean J 3.46% -> 2.73% of the diagonal, the 11 of other proportions
+6.51% -> 4.33% (the Peach 10.61% -> 2.69%, the Alien_Helmet 6.29% -> 3.57%), the 22 of human proportions not moved;
+as Rigify adds it, 3.76% -> 2.86%."""
 
 import numpy as np
 
@@ -207,24 +209,34 @@ def arms_to_shoulders(bones, arm_bases, leg_bases, V, T):
     if not (hips < old < top and hips < new < top):
         return bones, None
 
+    # The neck keeps the torso's scale, and the head bone (the one that ends highest: its head is the knot) takes
+    # the rest up to the top: a big head is what is big (the Aliens' heads a third of their height).
+    torso_scale = (new - hips) / (old - hips)
+    knot = float(np.dot(max(bones, key=lambda bone: float(np.dot(bone["tail"], up)))["head"], up))
+    knot_to = new + (knot - old) * torso_scale
+    if not (old < knot < top and knot_to < top):
+        knot, knot_to = top, top
+
     def stretched(point):  # the vertical remap: the hips and the top stay, the shoulders go to the arms' height
         point = np.asarray(point, dtype=np.float64)
         z = float(point @ up)
         if z <= hips:
             return point
         if z <= old:
-            to = hips + (z - hips) * (new - hips) / (old - hips)
+            to = hips + (z - hips) * torso_scale
+        elif z <= knot:
+            to = new + (z - old) * (knot_to - new) / (knot - old)
         else:
-            to = new + (z - old) * (top - new) / (top - old)
+            to = knot_to + (z - knot) * (top - knot_to) / (top - knot)
         return point + (to - z) * up
 
     placed = {bone["name"]: {end: stretched(bone[end]) for end in ("head", "tail")} for bone in bones}
     for (target, reach), head, base, side in zip(found, heads, arm_bases, (1, -1)):
         chain, length = descendants(bones, base), chain_length(bones, base)
         span = reach - side * float(target @ axes[0])  # from the shoulder to the fingertips, across
-        scale = float(np.clip(ARM_SHARE * span / length, *ARM_SCALES)) if length > 0 else 1.0
+        arm_scale = float(np.clip(ARM_SHARE * span / length, *ARM_SCALES)) if length > 0 else 1.0
         for name in chain:
-            placed[name] = {end: target + scale * (np.asarray(by_name[name][end], dtype=np.float64) - head)
+            placed[name] = {end: target + arm_scale * (np.asarray(by_name[name][end], dtype=np.float64) - head)
                             for end in ("head", "tail")}
         parent = by_name[base].get("parent")
         if parent in by_name and parent not in chain:

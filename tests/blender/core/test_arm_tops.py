@@ -57,8 +57,8 @@ def bone(name, head, tail, parent=None, connected=False):
 
 def metarig_bones(shoulder_height=2.6):
     """A metarig of human proportions scaled to the character's height: its shoulders at `shoulder_height`."""
-    bones = [bone("spine", (0, 0, 1), (0, 0, 2)), bone("spine.004", (0, 0, 2), (0, 0, 2.4), "spine", True),
-             bone("spine.006", (0, 0, 2.4), (0, 0, 3.0), "spine.004", True)]
+    bones = [bone("spine", (0, 0, 1), (0, 0, 2.5)), bone("spine.004", (0, 0, 2.5), (0, 0, 2.7), "spine", True),
+             bone("spine.006", (0, 0, 2.7), (0, 0, 3.0), "spine.004", True)]
     for side, s in (("L", 1), ("R", -1)):
         dz = shoulder_height - 2.6
         bones += [bone(f"thigh.{side}", (s * 0.2, 0, 1), (s * 0.2, 0, 0.5), "spine"),
@@ -132,12 +132,15 @@ def test_a_metarigs_arms_go_to_the_shoulders_and_its_spine_is_stretched_to_them(
         # the legs stay
         for end in ("head", "tail"):
             assert by_name[f"thigh.{side}"][end] == next(b for b in bones if b["name"] == f"thigh.{side}")[end]
-    # piecewise linear along the vertical: the hips and the top stay, the shoulders' height goes to the arms'
+    # piecewise linear along the vertical: the hips and the top stay, the shoulders' height goes to the arms', the
+    # neck keeps the torso's scale up to the head bone's head, and the head bone reaches the rest of the way
+    torso = (new - hips) / (old - hips)
     assert by_name["spine"]["head"] == [0, 0, 1]
+    assert by_name["spine"]["tail"][2] == pytest.approx(hips + (2.5 - hips) * torso)
+    assert by_name["spine.004"]["tail"][2] == pytest.approx(new + (2.7 - old) * torso)
+    assert by_name["spine.006"]["head"][2] == pytest.approx(new + (2.7 - old) * torso)
     assert by_name["spine.006"]["tail"] == pytest.approx([0, 0, top])
-    assert by_name["spine"]["tail"][2] == pytest.approx(hips + (2.0 - hips) * (new - hips) / (old - hips))
-    assert by_name["spine.006"]["head"][2] == pytest.approx(hips + (2.4 - hips) * (new - hips) / (old - hips))
-    assert bones[0]["tail"] == [0, 0, 2]  # the caller's list is not changed
+    assert bones[0]["tail"] == [0, 0, 2.5]  # the caller's list is not changed
 
 
 def test_a_metarig_whose_shoulders_are_near_the_arms_found_is_left_as_it_is():

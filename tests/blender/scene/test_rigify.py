@@ -372,8 +372,9 @@ def test_a_metarigs_arms_are_moved_to_a_big_headed_characters_shoulders(empty_sc
     """The bundled human with its head stretched to three times its height, the metarig scaled to the new height:
     the metarig's shoulders then stand in the neck, far above the arms (the Aliens' and the fruit's case). Before the
     fit its arms are moved to the shoulders found in the meshes, its spine stretched to them (core.arm_tops), and the
-    fitted upper arms' heads end near the artist's, the elbows and hands in the arms; without the stretch, the
-    metarig is left to the fit as it was."""
+    fitted upper arms' heads end near the artist's (16% of the diagonal -> 0.9% and 1.1%), the neck's base too
+    (16% -> 2.0%), the elbows and hands in the arms; without the stretch, the metarig is left to the fit as it
+    was."""
     armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
     artist = bs.world_ends(armature)
     for obj in [armature, *meshes]:
@@ -395,6 +396,13 @@ def test_a_metarigs_arms_are_moved_to_a_big_headed_characters_shoulders(empty_sc
                                                                f"{100 * off(ends, s):.1f}%" for s in "LR"))
     for side in "LR":
         assert off(ends, side) < 0.03, side
+    neck = artist["Neck"][0]  # the stretch starts there; the artist's head bone's head rises with it
+    head = neck + 3.0 * (artist["Head"][0] - neck)
+    print(f"neck's base {100 * np.linalg.norm(start['spine.004'][0] - neck) / diagonal:.1f}% -> "
+          f"{100 * np.linalg.norm(ends['spine.004'][0] - neck) / diagonal:.1f}%, head's "
+          f"{100 * np.linalg.norm(start['spine.006'][0] - head) / diagonal:.1f}% -> "
+          f"{100 * np.linalg.norm(ends['spine.006'][0] - head) / diagonal:.1f}%")
+    assert np.linalg.norm(ends["spine.004"][0] - neck) < 0.03 * diagonal  # the spine stretched to the shoulders
     V, T = bs.world_vertices([body])
     points = np.array([end for side in "LR" for name in ("upper_arm", "forearm", "hand")
                        for end in ends[f"{name}.{side}"]])

@@ -13,7 +13,8 @@ user would set it up (--as-added: left at the origin at its own size, where Rigi
 add-on's pipeline with core.options.FitOptions (its defaults, changed by --set: e.g. --set pose_weight=1 --set
 align=ON), which on a metarig fit every bone but the heel pivots. J = mean distance of the 14
 joints (both sides' shoulder, elbow, wrist, hip, knee, ankle; the neck's base and the head's) to the artist's, in %
-of the mesh's bbox diagonal, before and after the fit."""
+of the mesh's bbox diagonal, before and after the fit. --json writes each character's joints' distances and
+offsets (fitted minus the artist's, world x, y, z, in % of the diagonal)."""
 import json
 import math
 import pathlib
@@ -92,11 +93,17 @@ def scene(V, T, left_direction, as_added=False, template="human"):
     return metarig, body
 
 
+def joint_offsets(metarig, pairs, artist, diagonal):
+    """{metarig bone: its joint minus the artist's, in % of the diagonal (world x, y, z)}"""
+    ends = bs.world_ends(metarig)
+    return {bone: 100 * (ends[bone][0 if end == "head" else 1] - artist[pairs[(bone, end)]]) / diagonal
+            for bone, end in pairs}
+
+
 def joint_errors(metarig, pairs, artist, diagonal):
     """{metarig bone: distance of its joint to the artist's, in % of the diagonal}"""
-    ends = bs.world_ends(metarig)
-    return {bone: 100 * float(np.linalg.norm(ends[bone][0 if end == "head" else 1] - artist[pairs[(bone, end)]]))
-            / diagonal for bone, end in pairs}
+    return {bone: float(np.linalg.norm(offset)) for bone, offset in joint_offsets(metarig, pairs, artist,
+                                                                                    diagonal).items()}
 
 
 def main():
@@ -130,8 +137,10 @@ def main():
         seconds = time.monotonic() - began
         errors = joint_errors(metarig, pairs, artist, diagonal)
         end = float(np.mean(list(errors.values())))
-        rows.append({"character": name, "start_J": start, "J": end, "joints": errors, "seconds": seconds,
-                     "error": error})
+        offsets = {bone: [float(c) for c in offset]
+                   for bone, offset in joint_offsets(metarig, pairs, artist, diagonal).items()}
+        rows.append({"character": name, "start_J": start, "J": end, "joints": errors, "offsets": offsets,
+                     "seconds": seconds, "error": error})
         if arguments.pictures:
             arguments.pictures.mkdir(parents=True, exist_ok=True)
             demo.picture(arguments.pictures / f"{name}.png", body, metarig,
@@ -143,8 +152,10 @@ def main():
     J = [r["J"] for r in rows]
     print(f"options: {json.dumps({k: v for k, v in vars(options).items()})}")
     within = np.mean([d < 5 for r in rows for d in r["joints"].values()])
-    print(f"{len(rows)} {'humans' if template == 'human' else 'quadrupeds'}: mean J {np.mean([r['start_J'] for r in rows]):.2f}% -> {np.mean(J):.2f}%, median "
-          f"{np.median(J):.2f}%, J5 {100 * within:.1f}%, closer than the start {sum(r['J'] < r['start_J'] for r in rows)}, failures "
+    kind = "humans" if template == "human" else "quadrupeds"
+    closer = sum(r["J"] < r["start_J"] for r in rows)
+    print(f"{len(rows)} {kind}: mean J {np.mean([r['start_J'] for r in rows]):.2f}% -> {np.mean(J):.2f}%, median "
+          f"{np.median(J):.2f}%, J5 {100 * within:.1f}%, closer than the start {closer}, failures "
           f"{sum(r['error'] is not None for r in rows)}, seconds {sum(r['seconds'] for r in rows):.1f}")
     if arguments.json:
         arguments.json.write_text(json.dumps(rows, indent=2))

@@ -8,17 +8,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import engine
+from ..core.arm_tops import arms_to_shoulders
 from ..core.auto_align import first_placement
 from ..core.bones import ArmatureBones
 from ..core.errors import FitError
 from ..core.fit_job import FitJob
 from ..core.groups import check_shared_data, group_members
-from ..core.arm_tops import arms_to_shoulders
+from ..core.leg_tops import legs_up
 from ..core.metarig import arm_bases, leg_bases, metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
 from ..core.summary import report_entry, summary_line
 from ..core.weighted_rig import weighted_rig_options
+from ..core.wrists import wrists_to_narrowing
 from .crotch import legs_to_crotch
 from .modes import ModeGuard
 from .scene_read import check_editable, other_armature_notes, read_bones, read_meshes
@@ -71,8 +73,11 @@ def prepare(context, armature, meshes, options):
         except ValueError:
             return False  # the fit itself names what is wrong with these bones or meshes
 
+    # A metarig stands on its legs: Auto scales it to the meshes' height along its own up (core.auto_align)
+    legs = leg_bases(bones) if bones.is_metarig() else []
+    up = legs_up(engine_bones, legs) if len(legs) == 2 else None
     placement = first_placement(options.align if options.move_bones else "OFF", rig, soup.face_vertices(),
-                                faces_across)
+                                faces_across, up)
     if placement.moves() and any(bone["fixed"] for bone in engine_bones):
         # Selected Bones keeps the others where they are, and they stand off the meshes: placing the rig on their box
         # would move them (10% of the diagonal, a fuzz run), and a fit that keeps them would fit nothing
@@ -91,6 +96,10 @@ def prepare(context, armature, meshes, options):
         if moved is not None:
             notes.append(f"Rigify metarig: its arms were moved to the shoulders found in the meshes, the upper arms' "
                          f"heads by {moved:.4g} on average")
+        engine_bones, shifted = wrists_to_narrowing(engine_bones, arm_bases(bones), leg_bases(bones), soup.V, soup.T)
+        if shifted is not None:
+            notes.append(f"Rigify metarig: its wrists were moved along its forearms to where the arms narrow before "
+                         f"the hands, by {shifted:.4g} on average")
     notes += other_armature_notes(armature, meshes) if options.bind else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, align=placement.align, notes=notes)

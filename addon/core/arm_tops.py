@@ -6,10 +6,10 @@ body the arms begin is what the cells' centroids do not say (docs/accuracy.md, "
 with a big head or a round body (the Aliens, the fruit) the metarig's shoulders sat in the head, or its arms hung
 inside the body: the upper arms' heads 8-20% of the diagonal from the artists'. The meshes say where an arm held out
 is, and the artists of shared/data agree with them: in the 33 human rigs the upper arm's head lies at the arm's
-height and at the side of the body just under the arm: 1.6% of the diagonal from the point `shoulder` finds (median
+height and at the side of the body just under the arm: 1.6% of the diagonal from the point `find_arm` finds (median
 over the 32 where it finds one; 0.9% above it, 0.4% further out).
 
-So before the fit (`shoulder`): on each side, the vertices between ARM_BAND of the side's reach from the middle,
+So before the fit (`find_arm`): on each side, the vertices between ARM_BAND of the side's reach from the middle,
 where an arm held out is alone, give the arm's line (its height along the reach, by least squares; its depth)
 and its thickness; the cross-sections of the meshes just under the arm give the torso's side. Where the metarig's
 upper arms' heads lie more than SHOULDER_REACH from those points (`arms_to_shoulders`), each arm (the upper arm and
@@ -23,6 +23,8 @@ above the top (a metarig lying over a standing character).
 Measured over the 33 (tools/metarig_cases.py): mean J 3.46% -> 2.73% of the diagonal, the 11 of other proportions
 6.51% -> 4.33% (the Peach 10.61% -> 2.69%, the Alien_Helmet 6.29% -> 3.57%), the 22 of human proportions not moved;
 as Rigify adds it, 3.76% -> 2.86%."""
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -72,26 +74,47 @@ def frame(up, across):
     return np.array([across, up, np.cross(up, across)])
 
 
-def slice_reach(heights, out, height, tolerance=0.0):
+def metarig_frame(bones, arm_bases, leg_bases):
+    """A metarig's own frame (`frame`): up from its ankles to its hips (core.leg_tops.legs_up), across from its
+    second arm's upper arm head to its first's; None where it has not two of each, or they give none."""
+    if len(arm_bases) != 2 or len(leg_bases) != 2:
+        return None
+    up = legs_up(bones, leg_bases)
+    by_name = {bone["name"]: bone for bone in bones}
+    heads = [np.asarray(by_name[name]["head"], dtype=np.float64) for name in arm_bases]
+    return None if up is None else frame(up, heads[0] - heads[1])
+
+
+def cross_section(C, level, at):
+    """The meshes' cross-section by the plane where `level` is `at`: one segment per triangle it crosses.
+
+    @param C #T by 3 by 3: the triangles' corners, in any coordinates
+    @param level #T by 3: the coordinate across the plane at each corner
+    @return #S by 2 by 3: the segments' ends, in C's coordinates (a corner exactly on the plane crosses nothing)"""
+    above = level - at
+    segments = []
+    for a, b, c in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):  # each crossing triangle, from its lone corner's two edges
+        crossing = (above[:, a] * above[:, b] < 0) & (above[:, a] * above[:, c] < 0)
+        if not crossing.any():
+            continue
+        za, ca = above[crossing, a][:, None], C[crossing, a]
+        ends = [ca + za / (za - above[crossing, k][:, None]) * (C[crossing, k] - ca) for k in (b, c)]
+        segments.append(np.stack(ends, axis=1))
+    return np.concatenate(segments) if segments else np.zeros((0, 2, 3))
+
+
+def slice_reach(C, height, tolerance=0.0):
     """How far out the meshes' cross-section at `height` reaches, following the pieces of the cross-section that
     overlap one another, or meet within `tolerance`, from the middle out (two triangles of a face meet where their
     diagonal crosses, a rounding apart).
 
-    @param heights, out #T by 3: each triangle's corners' heights, and their distances out from the middle across
+    @param C #T by 3 by 3: the triangles' corners as (out from the middle across, height, depth)
     @return that reach, or None where no piece of the cross-section crosses the middle"""
-    above = heights - height
-    intervals = []
-    for a, b, c in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):  # each triangle's crossing: from its lone corner's two edges
-        crossing = (above[:, a] * above[:, b] < 0) & (above[:, a] * above[:, c] < 0)
-        if not crossing.any():
-            continue
-        za, xa = above[crossing, a], out[crossing, a]
-        ends = [xa + za / (za - above[crossing, k]) * (out[crossing, k] - xa) for k in (b, c)]
-        intervals.append(np.sort(np.array(ends).T, axis=1))
-    if not intervals:
+    segments = cross_section(C, C[..., 1], height)
+    if not len(segments):
         return None
     pieces = []  # the cross-section's pieces across: overlapping intervals merged
-    for lo, hi in sorted(map(tuple, np.concatenate(intervals))):
+    for lo, hi in sorted(map(tuple, np.sort(segments[:, :, 0], axis=1))):
         if pieces and lo <= pieces[-1][1] + tolerance:
             pieces[-1][1] = max(pieces[-1][1], hi)
         else:
@@ -99,16 +122,16 @@ def slice_reach(heights, out, height, tolerance=0.0):
     return next((float(hi) for lo, hi in pieces if lo <= 0 <= hi), None)
 
 
-def torso_side(heights, out, start, shorter, diagonal):
+def torso_side(C, start, shorter, diagonal):
     """How far out the torso reaches under an arm: the meshes' cross-sections (slice_reach) from `start` (about the
     arm's underside) down by SLICE_STEP of the diagonal, up to SLICES of them, until one reaches less far from the
     middle than `shorter` (the arm is passed) and the next by less than a step more or less (the side of the body is
     steeper than 45 degrees; the arm's underside curving in near the body is not).
     @return that reach, or None where none is found"""
     step = SLICE_STEP * diagonal
-    below = slice_reach(heights, out, start, MEET * diagonal)
+    below = slice_reach(C, start, MEET * diagonal)
     for k in range(1, SLICES):
-        above, below = below, slice_reach(heights, out, start - k * step, MEET * diagonal)
+        above, below = below, slice_reach(C, start - k * step, MEET * diagonal)
         if above is None or below is None:
             return None
         if above < shorter and abs(above - below) < step:
@@ -116,13 +139,38 @@ def torso_side(heights, out, start, shorter, diagonal):
     return None
 
 
-def shoulder(V, T, axes, side, diagonal):
-    """Where the meshes' arm on `side` (+1 or -1 along axes[0]) meets the body, and how far the arm reaches.
+@dataclass
+class Arm:
+    """An arm held out, found in the meshes (`find_arm`), in its side's coordinates: out from the meshes' middle
+    across (`side` * across - middle), height, depth (frame()'s axes)."""
+    side: int            # +1: along the frame's across, -1: against it
+    middle: float        # the meshes' middle across (their faces' vertices' extent)
+    torso: float         # how far out the torso's side lies under the arm: where the arm begins
+    reach: float         # how far out the meshes reach on this side: the arm's end
+    height0: float       # the arm's line: height0 + slope * out
+    slope: float
+    depth: float
+    corners: np.ndarray  # #T by 3 by 3: the triangles' corners in these coordinates
+
+    def height(self, out):
+        return self.height0 + self.slope * out
+
+    def point(self, out, axes):
+        """The point `out` along the arm's line, world space."""
+        return ((self.middle + self.side * out) * axes[0] + self.height(out) * axes[1] +
+                self.depth * axes[2])
+
+    def out_of(self, point, axes):
+        """How far out `point` (world space) lies on this side."""
+        return self.side * float(np.asarray(point, dtype=np.float64) @ axes[0]) - self.side * self.middle
+
+
+def find_arm(V, T, axes, side, diagonal):
+    """The meshes' arm held out on `side` (+1 or -1 along axes[0]): where it meets the body and how far it reaches.
 
     @param V, T the soup (face vertices and triangles), world space
     @param axes frame(): across (from the right to the left), up, forward
-    @return (the point, world space, and how far the meshes reach on that side: the largest side * across), or None
-            where no arm held out alone is found there"""
+    @return Arm, or None where no arm held out alone is found there"""
     corners = V[T]
     across = corners.reshape(-1, 3) @ axes[0]  # the faces' vertices: a loose vertex is no part of the meshes
     middle = 0.5 * (across.min() + across.max())
@@ -142,20 +190,19 @@ def shoulder(V, T, axes, side, diagonal):
     (height0, slope), *_ = np.linalg.lstsq(design, zb * np.sqrt(w), rcond=None)
     if not abs(slope) < 1:  # more down than out: an arm hanging, or no arm
         return None
-    residual = zb - (height0 + slope * xb)
-    thickness = float(np.ptp(residual))
+    thickness = float(np.ptp(zb - (height0 + slope * xb)))
     if not thickness <= MAX_ARM_THICKNESS * diagonal:
         return None
     depth = float(np.average(V[band] @ axes[2], weights=w))
+    C = corners @ axes.T
+    C[..., 0] = side * (C[..., 0] - middle)
     torso = ARM_BAND[0] * reach / 2
-    heights, out = corners @ axes[1], side * (corners @ axes[0] - middle)
     for _ in range(2):  # the torso's side just under the arm, where the arm's line meets it
-        torso = torso_side(heights, out, height0 + slope * torso - thickness / 2, ARM_BAND[0] * reach, diagonal)
+        torso = torso_side(C, height0 + slope * torso - thickness / 2, ARM_BAND[0] * reach, diagonal)
         if torso is None or not torso > 0:
             return None
-    height = height0 + slope * torso
-    point = (middle + side * torso) * axes[0] + height * axes[1] + depth * axes[2]
-    return point, side * middle + reach
+    return Arm(side=side, middle=middle, torso=torso, reach=reach, height0=float(height0), slope=float(slope),
+               depth=depth, corners=C)
 
 
 def descendants(bones, base):
@@ -186,20 +233,18 @@ def arms_to_shoulders(bones, arm_bases, leg_bases, V, T):
     @return (the bones with each arm moved to its shoulder, and the rest above the hips stretched along the vertical,
             the mean distance the upper arms' heads moved), or (bones, None) where they start within SHOULDER_REACH
             of the shoulders found, or no stretched-out arm is found on either side"""
-    if len(arm_bases) != 2 or len(leg_bases) != 2:
-        return bones, None
-    up = legs_up(bones, leg_bases)
-    by_name = {bone["name"]: bone for bone in bones}
-    heads = np.array([by_name[name]["head"] for name in arm_bases], dtype=np.float64)
-    axes = None if up is None else frame(up, heads[0] - heads[1])
+    axes = metarig_frame(bones, arm_bases, leg_bases)
     if axes is None:
         return bones, None
+    up = axes[1]
+    by_name = {bone["name"]: bone for bone in bones}
+    heads = np.array([by_name[name]["head"] for name in arm_bases], dtype=np.float64)
     corners = V[T].reshape(-1, 3)
     diagonal = float(np.linalg.norm(corners.max(axis=0) - corners.min(axis=0)))
-    found = [shoulder(V, T, axes, side, diagonal) for side in (1, -1)]
-    if any(cue is None for cue in found):
+    arms = [find_arm(V, T, axes, side, diagonal) for side in (1, -1)]
+    if any(arm is None for arm in arms):
         return bones, None
-    targets = np.array([point for point, _ in found])
+    targets = np.array([arm.point(arm.torso, axes) for arm in arms])
     moved = float(np.linalg.norm(targets - heads, axis=1).mean())
     if not moved > SHOULDER_REACH * diagonal:
         return bones, None
@@ -231,9 +276,9 @@ def arms_to_shoulders(bones, arm_bases, leg_bases, V, T):
         return point + (to - z) * up
 
     placed = {bone["name"]: {end: stretched(bone[end]) for end in ("head", "tail")} for bone in bones}
-    for (target, reach), head, base, side in zip(found, heads, arm_bases, (1, -1)):
+    for arm, target, head, base in zip(arms, targets, heads, arm_bases):
         chain, length = descendants(bones, base), chain_length(bones, base)
-        span = reach - side * float(target @ axes[0])  # from the shoulder to the fingertips, across
+        span = arm.reach - arm.torso  # from the shoulder to the fingertips, out
         arm_scale = float(np.clip(ARM_SHARE * span / length, *ARM_SCALES)) if length > 0 else 1.0
         for name in chain:
             placed[name] = {end: target + arm_scale * (np.asarray(by_name[name][end], dtype=np.float64) - head)

@@ -75,16 +75,21 @@ ARMS, LEGS = ["upper_arm.L", "upper_arm.R"], ["thigh.L", "thigh.R"]
 
 def test_the_torso_side_is_the_cross_section_that_crosses_the_middle():
     V, T = soup(((-0.4, -0.2, 0), (0.4, 0.2, 1)), ((0.6, -0.1, 0.4), (0.9, 0.1, 0.6)))  # a torso, a hand beside it
-    heights, x = V[T][..., 2], V[T][..., 0]
-    assert arm_tops.slice_reach(heights, x, 0.5) == pytest.approx(0.4)  # not the hand's 0.9
-    assert arm_tops.slice_reach(heights, -x, 0.5) == pytest.approx(0.4)
-    assert arm_tops.slice_reach(heights, x - 0.5, 0.5) is None  # from x = 0.5 out: no piece crosses it
-    assert arm_tops.slice_reach(heights, x, 2.0) is None  # above the meshes
+    C = V[T][..., [0, 2, 1]]  # out (x), height (z), depth (y)
+
+    def out(offset, sign=1):
+        moved = C.copy()
+        moved[..., 0] = sign * moved[..., 0] - offset
+        return moved
+    assert arm_tops.slice_reach(C, 0.5) == pytest.approx(0.4)  # not the hand's 0.9
+    assert arm_tops.slice_reach(out(0, -1), 0.5) == pytest.approx(0.4)
+    assert arm_tops.slice_reach(out(0.5), 0.5) is None  # from x = 0.5 out: no piece crosses it
+    assert arm_tops.slice_reach(C, 2.0) is None  # above the meshes
     # the torso's front face is two triangles, which meet at their diagonal a rounding apart: at these heights they
     # are two pieces without the tolerance (0.12 and 0.16 out), one within it
     for height in (0.65, 0.7):
-        assert arm_tops.slice_reach(heights, x, height) < 0.2
-        assert arm_tops.slice_reach(heights, x, height, tolerance=1e-9) == pytest.approx(0.4)
+        assert arm_tops.slice_reach(C, height) < 0.2
+        assert arm_tops.slice_reach(C, height, tolerance=1e-9) == pytest.approx(0.4)
 
 
 @pytest.mark.parametrize("slope", [0.0, 0.3])
@@ -93,21 +98,22 @@ def test_an_arm_held_out_meets_the_body_at_the_torsos_side(slope):
     axes = arm_tops.frame(UP, (1, 0, 0))
     diagonal = np.linalg.norm(V.max(0) - V.min(0))
     for side in (1, -1):
-        point, reach = arm_tops.shoulder(V, T, axes, side, diagonal)
-        assert reach == pytest.approx(1.6)
+        arm = arm_tops.find_arm(V, T, axes, side, diagonal)
+        assert arm.reach == pytest.approx(1.6) and arm.torso == pytest.approx(0.4)
         # the arm's middle line by the torso; sloped, the stepped boxes' line passes within half a step of it
-        np.testing.assert_allclose(point, [side * 0.4, 0, 1.85], atol=0.002 + 0.05 * slope)
+        np.testing.assert_allclose(arm.point(arm.torso, axes), [side * 0.4, 0, 1.85], atol=0.002 + 0.05 * slope)
+        assert arm.slope == pytest.approx(-slope, abs=0.05)  # falling out
 
 
 def test_no_arm_is_found_where_the_arms_hang_or_the_body_is_as_wide():
     V, T = character(arms=False)
     axes = arm_tops.frame(UP, (1, 0, 0))
     diagonal = np.linalg.norm(V.max(0) - V.min(0))
-    assert arm_tops.shoulder(V, T, axes, 1, diagonal) is None
+    assert arm_tops.find_arm(V, T, axes, 1, diagonal) is None
     bones = metarig_bones()
     assert arm_tops.arms_to_shoulders(bones, ARMS, LEGS, V, T) == (bones, None)
     wide = soup(((-1.6, -0.5, 0), (1.6, 0.5, 3.2)))
-    assert arm_tops.shoulder(*wide, axes, 1, np.linalg.norm([3.2, 1, 3.2])) is None
+    assert arm_tops.find_arm(*wide, axes, 1, np.linalg.norm([3.2, 1, 3.2])) is None
 
 
 def test_a_metarigs_arms_go_to_the_shoulders_and_its_spine_is_stretched_to_them():

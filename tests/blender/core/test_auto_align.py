@@ -55,3 +55,22 @@ def test_on_and_off_are_kept_and_anything_else_is_refused():
     assert (on.align, on.scale, on.note) == (True, 1.0, None) and (off.align, off.scale, off.note) == (False, 1.0, None)
     with pytest.raises(ValueError, match="Align First must be one of AUTO, ON, OFF, not 'YES'"):
         auto_align.first_placement("YES", placed(1), BOX)
+
+
+def test_a_rig_that_stands_on_its_legs_is_scaled_to_the_height_and_stood_on_the_floor():
+    """Given the rig's own up, Auto scales an armature clearly off to the meshes' height along it (not to their
+    diagonal: a metarig's lowered arms make its box narrower than a T-posed character's) and stands its lowest
+    joint on their floor, the middles across on one another; placed on the character, it is left as it is."""
+    rig = np.array([[-0.2, 0, 0], [0.2, 0, 0], [0, 0.1, 1.0], [-0.3, 0, 0.8], [0.3, 0, 0.8]]) * 0.3 + (2, 1, -1)
+    placement = auto_align.first_placement("AUTO", rig, BOX, up=(0, 0, 1))
+    assert placement.note.endswith("it was scaled to their height and stood on their floor first")
+    ends = np.array([placement.placed(point) for point in rig])
+    assert np.ptp(ends[:, 2]) == pytest.approx(2.0) and ends[:, 2].min() == pytest.approx(0.0)
+    np.testing.assert_allclose((ends.min(axis=0) + ends.max(axis=0))[:2] / 2, MIDDLE[:2], atol=1e-12)
+    assert placement.scale == pytest.approx(2.0 / 0.3)  # the box's diagonal would have given another
+    # turned: its up along x, the meshes lying along it
+    turned = auto_align.first_placement("AUTO", rig[:, [2, 1, 0]], BOX[:, [2, 1, 0]], up=(1, 0, 0))
+    np.testing.assert_allclose([turned.placed(point) for point in rig[:, [2, 1, 0]]], ends[:, [2, 1, 0]], atol=1e-12)
+    assert not auto_align.first_placement("AUTO", placed(0.8), BOX, up=(0, 0, 1)).moves()
+    flat = auto_align.first_placement("AUTO", rig * (1, 1, 0), BOX, up=(0, 0, 1))  # no height: on the box
+    assert flat.note.endswith("placed on their bounding box first")

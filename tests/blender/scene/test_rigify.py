@@ -104,9 +104,11 @@ def test_metarig_joints_come_to_the_artists(empty_scene):
 
 def test_a_metarig_added_where_rigify_puts_it_is_placed_first_by_auto(empty_scene, addon):
     """Rigify adds its metarig at the origin at its own size: in the bundled human, 0.34 of its size, its middle a
-    fifth of the human's size below the human's. Align First's default (Auto) places it on the body's bounding box
-    first and says so; the fit then brings the 14 joints it shares with the artist's rig to within 3% of the
-    diagonal (2.13%), where without Align First they stay farther off (3.22%; 5.77% with whole cells, Cell Reach 0)."""
+    fifth of the human's size below the human's. Align First's default (Auto) scales it to the body's height along
+    its own up and stands it on the body's floor first (core.auto_align.stood_on_floor), and says so; the fit then
+    brings the 14 joints it shares with the artist's rig to within 3% of the diagonal (1.91%; 2.13% placed on the
+    body's bounding box, before session 16), where without Align First they stay farther off (3.22%; 5.77% with
+    whole cells, Cell Reach 0)."""
     armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
     artist_ends = bs.world_ends(armature)
     body = meshes[0]
@@ -130,7 +132,7 @@ def test_a_metarig_added_where_rigify_puts_it_is_placed_first_by_auto(empty_scen
     entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], options())
     auto = error()
     assert any(w.startswith("Align First (Auto): the armature was 0.34 of the meshes' size") and
-               w.endswith("it was placed on their bounding box first") for w in entry["warnings"])
+               w.endswith("it was scaled to their height and stood on their floor first") for w in entry["warnings"])
     bpy.data.objects.remove(metarig)
     bpy.ops.object.armature_basic_human_metarig_add()  # the same metarig where Rigify puts it, again
     metarig = bpy.context.active_object
@@ -413,6 +415,28 @@ def test_a_metarigs_arms_are_moved_to_a_big_headed_characters_shoulders(empty_sc
     metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
     prepared = addon.blender.pipeline.prepare(bpy.context, metarig, [body], addon.core.options.FitOptions())
     assert not any("arms were moved" in note for note in prepared.notes)
+
+
+def test_a_metarigs_wrists_go_to_where_the_arms_narrow_before_the_hands(empty_scene, addon):
+    """The metarig in the bundled human: before the fit its forearms are lengthened along themselves, so that its
+    wrists land where the arms narrow before the hands (core.wrists), and its hands reach the fingertips from there.
+    The fitted wrists end near the artist's (Palm's heads): 0.9% and 1.3% of the diagonal, against 2.1% and 1.5%
+    without the rule (docs/accuracy.md, "Metarig cases")."""
+    armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
+    artist = bs.world_ends(armature)
+    for obj in [armature, *meshes]:
+        bpy.data.objects.remove(obj)
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
+    low, high = bs.bbox(bs.world_vertices([body])[0])
+    prepared = addon.blender.pipeline.prepare(bpy.context, metarig, [body], addon.core.options.FitOptions())
+    assert any("wrists were moved along its forearms" in note for note in prepared.notes), prepared.notes
+    bs.select([body, metarig], metarig)
+    assert bpy.ops.object.cvt_fit_armature() == {"FINISHED"}
+    ends = bs.world_ends(metarig)
+    off = [np.linalg.norm(ends[f"hand.{side}"][0] - artist[f"Palm.{side}"][0]) / np.linalg.norm(high - low)
+           for side in "LR"]
+    print(f"wrists from the artist's: {100 * off[0]:.1f}%, {100 * off[1]:.1f}%")
+    assert np.mean(off) < 0.015
 
 
 def test_a_metarig_lying_over_a_standing_character_keeps_its_legs(empty_scene, addon):

@@ -76,3 +76,26 @@ def test_a_metarigs_forearm_is_lengthened_along_itself_to_the_wrist_and_its_hand
         np.testing.assert_allclose(hand_vector / np.linalg.norm(hand_vector), old_hand / np.linalg.norm(old_hand))
     for name in ("spine", "thigh.L", "shoulder.R"):
         assert after[name] == before[name]
+
+
+def test_a_hand_with_fingers_is_scaled_with_them_to_the_fingertips():
+    """The full metarig's fingers hang from its hand: the hand and its fingers are scaled about the wrist together,
+    the farthest finger's tip at the fingertips, so no finger is pushed out past them."""
+    V, T = character_with_hands()
+    bones = metarig_bones(shoulder_height=1.85)
+    for side, s in (("L", 1), ("R", -1)):
+        hand = next(b for b in bones if b["name"] == f"hand.{side}")
+        bones.append({"name": f"finger.{side}", "parent": f"hand.{side}", "connected": False,
+                      "head": list(np.add(hand["tail"], (s * 0.01, 0, 0))),
+                      "tail": list(np.add(hand["tail"], (s * 0.11, 0, -0.02)))})
+    moved, _ = wrists.wrists_to_narrowing(bones, ARMS, LEGS, V, T)
+    after = {b["name"]: b for b in moved}
+    diagonal = np.linalg.norm(V.max(0) - V.min(0))
+    wrist_out = wrists.wrist_out(arm_tops.find_arm(V, T, arm_tops.frame(UP, (1, 0, 0)), 1, diagonal), diagonal)
+    for side in "LR":
+        wrist, tip = np.array(after[f"hand.{side}"]["head"]), np.array(after[f"finger.{side}"]["tail"])
+        along = np.subtract(after[f"hand.{side}"]["tail"], wrist)
+        along /= np.linalg.norm(along)
+        # the finger's tip, not the hand's, reaches the fingertips: from the wrist, the rest of the arm straightened
+        assert (tip - wrist) @ along == pytest.approx(1.6 - wrist_out)
+        assert np.linalg.norm(np.subtract(after[f"hand.{side}"]["tail"], wrist)) < 1.6 - wrist_out

@@ -14,7 +14,7 @@ from ..core.bones import ArmatureBones
 from ..core.errors import FitError
 from ..core.fit_job import FitJob
 from ..core.groups import check_shared_data, group_members
-from ..core.leg_tops import legs_up
+from ..core.leg_tops import legs_up, meshes_stand, thigh_heads
 from ..core.metarig import arm_bases, leg_bases, metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
@@ -73,9 +73,12 @@ def prepare(context, armature, meshes, options):
         except ValueError:
             return False  # the fit itself names what is wrong with these bones or meshes
 
-    # A metarig stands on its legs: Auto scales it to the meshes' height along its own up (core.auto_align)
+    # A metarig stands on its legs: Auto scales it to the meshes' height along its own up (core.auto_align), where
+    # they stand along it too
     legs = leg_bases(bones) if bones.is_metarig() else []
     up = legs_up(engine_bones, legs) if len(legs) == 2 else None
+    if up is not None and not meshes_stand(soup.face_vertices(), up, np.subtract(*thigh_heads(engine_bones, legs))):
+        up = None
     placement = first_placement(options.align if options.move_bones else "OFF", rig, soup.face_vertices(),
                                 faces_across, up)
     if placement.moves() and any(bone["fixed"] for bone in engine_bones):

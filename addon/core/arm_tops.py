@@ -18,8 +18,8 @@ of the arm found, and moved there, the shoulder bone's tail with it; the rest of
 stretched along the vertical, piecewise linearly, so that its shoulders' height goes to the arms': the hips stay, the
 top stays, and the neck keeps the torso's scale up to the head bone's head (the bone that ends highest), which alone
 reaches the rest of the way to the top (a big head is what is big). Where no arm is found on either side (arms
-hanging down, a body as wide as the arms reach), nothing moves; nor where the shoulders found lie below the hips or
-above the top (a metarig lying over a standing character).
+hanging down, a body as wide as the arms reach), nothing moves; nor where the meshes do not stand along the
+metarig's up, or the shoulders found lie below the hips or above the top.
 Measured over the 33 (tools/metarig_cases.py): mean J 3.46% -> 2.73% of the diagonal, the 11 of other proportions
 6.51% -> 4.33% (the Peach 10.61% -> 2.69%, the Alien_Helmet 6.29% -> 3.57%), the 22 of human proportions not moved;
 as Rigify adds it, 3.76% -> 2.86%."""
@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .leg_tops import legs_up, thigh_heads
+from .leg_tops import legs_up, meshes_stand, thigh_heads
 
 # The share of a side's reach (the largest distance of the meshes from their middle, across) between which the arm
 # is sampled: out of the body, short of the hand.
@@ -74,15 +74,17 @@ def frame(up, across):
     return np.array([across, up, np.cross(up, across)])
 
 
-def metarig_frame(bones, arm_bases, leg_bases):
+def metarig_frame(bones, arm_bases, leg_bases, vertices):
     """A metarig's own frame (`frame`): up from its ankles to its hips (core.leg_tops.legs_up), across from its
-    second arm's upper arm head to its first's; None where it has not two of each, or they give none."""
+    second arm's upper arm head to its first's; None where it has not two of each, they give none, or the meshes
+    (their faces' vertices) do not stand along that up (core.leg_tops.meshes_stand: a lying character)."""
     if len(arm_bases) != 2 or len(leg_bases) != 2:
         return None
     up = legs_up(bones, leg_bases)
     by_name = {bone["name"]: bone for bone in bones}
     heads = [np.asarray(by_name[name]["head"], dtype=np.float64) for name in arm_bases]
-    return None if up is None else frame(up, heads[0] - heads[1])
+    axes = None if up is None else frame(up, heads[0] - heads[1])
+    return axes if axes is not None and meshes_stand(vertices, axes[1], axes[0]) else None
 
 
 def cross_section(C, level, at):
@@ -129,6 +131,8 @@ def torso_side(C, start, shorter, diagonal):
     steeper than 45 degrees; the arm's underside curving in near the body is not).
     @return that reach, or None where none is found"""
     step = SLICE_STEP * diagonal
+    heights = C[..., 1]
+    C = C[(heights.max(axis=1) >= start - SLICES * step) & (heights.min(axis=1) <= start)]  # the slices' triangles
     below = slice_reach(C, start, MEET * diagonal)
     for k in range(1, SLICES):
         above, below = below, slice_reach(C, start - k * step, MEET * diagonal)
@@ -233,13 +237,13 @@ def arms_to_shoulders(bones, arm_bases, leg_bases, V, T):
     @return (the bones with each arm moved to its shoulder, and the rest above the hips stretched along the vertical,
             the mean distance the upper arms' heads moved), or (bones, None) where they start within SHOULDER_REACH
             of the shoulders found, or no stretched-out arm is found on either side"""
-    axes = metarig_frame(bones, arm_bases, leg_bases)
+    corners = V[T].reshape(-1, 3)
+    axes = metarig_frame(bones, arm_bases, leg_bases, corners)
     if axes is None:
         return bones, None
     up = axes[1]
     by_name = {bone["name"]: bone for bone in bones}
     heads = np.array([by_name[name]["head"] for name in arm_bases], dtype=np.float64)
-    corners = V[T].reshape(-1, 3)
     diagonal = float(np.linalg.norm(corners.max(axis=0) - corners.min(axis=0)))
     arms = [find_arm(V, T, axes, side, diagonal) for side in (1, -1)]
     if any(arm is None for arm in arms):

@@ -20,6 +20,8 @@ Measured over the 33 (tools/metarig_cases.py): mean J 2.73% -> 2.62% of the diag
 1.80%: the Zombies' and the Animated Women's wrists 2.9-4.4% -> 0.2-0.3%; the Knight 2.49% -> 2.71%, its gauntlet
 narrowing before its wrist)."""
 
+from dataclasses import replace
+
 import numpy as np
 
 from .arm_tops import cross_section, descendants, find_arm, metarig_frame
@@ -59,6 +61,12 @@ def section_width(arm, out, diagonal):
 def wrist_out(arm, diagonal):
     """How far out the wrist of `arm` (core.arm_tops.Arm) lies, or None where its hand does not stand out."""
     outs = arm.torso + SECTIONS * (arm.reach - arm.torso)
+    window = SECTION_WINDOW * diagonal
+    lines = [arm.height(out) for out in (outs[0], outs[-1])]
+    out, height = arm.corners[..., 0], arm.corners[..., 1]
+    near = ((out.max(axis=1) >= outs[0]) & (out.min(axis=1) <= outs[-1]) &
+            (height.max(axis=1) >= min(lines) - window) & (height.min(axis=1) <= max(lines) + window))
+    arm = replace(arm, corners=arm.corners[near])  # the triangles the sections can meet
     widths = np.array([section_width(arm, out, diagonal) for out in outs])
     found = ~np.isnan(widths)  # a plane through the corners of a face meets none of its triangles
     hand = int(np.argmax(np.where(found & (SECTIONS >= HAND_FROM), widths, -np.inf)))
@@ -81,10 +89,10 @@ def wrists_to_narrowing(bones, arm_bases, leg_bases, V, T):
     @param V, T the soup, world space
     @return (the bones with each wrist found moved along its forearm, the mean distance the wrists moved), or (bones,
             None) where no wrist is found"""
-    axes = metarig_frame(bones, arm_bases, leg_bases)
+    corners = V[T].reshape(-1, 3)
+    axes = metarig_frame(bones, arm_bases, leg_bases, corners)
     if axes is None:
         return bones, None
-    corners = V[T].reshape(-1, 3)
     diagonal = float(np.linalg.norm(corners.max(axis=0) - corners.min(axis=0)))
     placed = {bone["name"]: {end: np.asarray(bone[end], dtype=np.float64) for end in ("head", "tail")}
               for bone in bones}

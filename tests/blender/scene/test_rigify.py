@@ -143,6 +143,25 @@ def test_a_metarig_added_where_rigify_puts_it_is_placed_first_by_auto(empty_scen
     assert auto < 0.03 and auto < 0.8 * off
 
 
+def test_a_metarig_added_over_a_lying_character_is_placed_on_its_box(empty_scene, addon):
+    """The bundled human lying on its back and the metarig where Rigify adds it, standing: the meshes do not stand
+    along the metarig's up, so Auto places it on their bounding box, not at their height (their depth along that up,
+    which would shrink it to a sliver), and the arms' and wrists' rules, which would look for arms across that up,
+    leave it as it is."""
+    armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
+    body = meshes[0]
+    body.modifiers.clear()
+    body.parent = None
+    bpy.data.objects.remove(armature)
+    body.matrix_world = mathutils.Matrix.Rotation(np.pi / 2, 4, 'X') @ body.matrix_world
+    bpy.context.view_layer.update()
+    bpy.ops.object.armature_basic_human_metarig_add()
+    metarig = bpy.context.active_object
+    prepared = addon.blender.pipeline.prepare(bpy.context, metarig, [body], addon.core.options.FitOptions())
+    assert any(note.endswith("it was placed on their bounding box first") for note in prepared.notes), prepared.notes
+    assert not any("arms were moved" in note or "wrists were moved" in note for note in prepared.notes)  # nor these
+
+
 @pytest.mark.parametrize("align", ['ON', 'AUTO'])
 def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene, align):
     """The bundled human turned a quarter about Z faces +X, and the metarig still faces -Y, its left-right axis along

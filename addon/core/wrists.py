@@ -14,8 +14,9 @@ fingertips, each measured by its height plus its depth within SECTION_WINDOW of 
 the widest section from HAND_FROM out; the wrist is the last section before it within THINNEST of the thinnest.
 Where the hand is at least PROMINENCE times as wide as the wrist, and the wrist is not the first section
 (`wrists_to_narrowing`), the metarig's forearm is lengthened or shortened along itself so that, the arm straightened
-out from the torso's side, the wrist lands there, and its hand (with its fingers, in the full metarig) is scaled
-about the wrist to reach from there to the fingertips. Upper arms and elbows stay as they are.
+out from the torso's side, the wrist lands there, and its hand reaches from there to the fingertips, the fingers of
+the full metarig moved with its tail (the fit draws them back into the hand). Upper arms and elbows stay as they
+are.
 Measured over the 33 (tools/metarig_cases.py): mean J 2.73% -> 2.62% of the diagonal (the 22 humans 1.94% ->
 1.80%: the Zombies' and the Animated Women's wrists 2.9-4.4% -> 0.2-0.3%; the Knight 2.49% -> 2.71%, its gauntlet
 narrowing before its wrist)."""
@@ -114,18 +115,14 @@ def wrists_to_narrowing(bones, arm_bases, leg_bases, V, T):
         if not (FOREARM_SCALES[0] * forearm_length < length < FOREARM_SCALES[1] * forearm_length and
                 hand_length > 0 and np.linalg.norm(old_tail - old_wrist) > 0):
             continue
-        # The hand and its fingers, scaled about the wrist so that they reach from the new wrist to the fingertips
-        # along the hand's direction (a hand with no fingers: its tail at the fingertips).
-        along = (old_tail - old_wrist) / np.linalg.norm(old_tail - old_wrist)
-        hand_bones = descendants(bones, hand)
-        extent = max(float((placed[name][end] - old_wrist) @ along) for name in hand_bones for end in ("head", "tail"))
-        if not extent > 0:
-            continue
+        # The hand from the new wrist to the fingertips along its own direction; its fingers (the full metarig's)
+        # moved with its tail, where the fit draws them back into the hand.
         new_wrist = elbow + length * (old_wrist - elbow) / forearm_length
+        new_tail = new_wrist + hand_length * (old_tail - old_wrist) / np.linalg.norm(old_tail - old_wrist)
         placed[forearm]["tail"] = new_wrist
-        for name in hand_bones:
-            placed[name] = {end: new_wrist + hand_length / extent * (placed[name][end] - old_wrist)
-                            for end in ("head", "tail")}
+        placed[hand] = {"head": new_wrist, "tail": new_tail}
+        for name in descendants(bones, hand) - {hand}:
+            placed[name] = {end: placed[name][end] + (new_tail - old_tail) for end in ("head", "tail")}
         moved.append(float(np.linalg.norm(new_wrist - old_wrist)))
     if not moved:
         return bones, None

@@ -78,9 +78,10 @@ def test_a_metarigs_forearm_is_lengthened_along_itself_to_the_wrist_and_its_hand
         assert after[name] == before[name]
 
 
-def test_a_hand_with_fingers_is_scaled_with_them_to_the_fingertips():
-    """The full metarig's fingers hang from its hand: the hand and its fingers are scaled about the wrist together,
-    the farthest finger's tip at the fingertips, so no finger is pushed out past them."""
+def test_a_hands_fingers_move_with_its_tail():
+    """The full metarig's fingers hang from its hand: they move with the hand's tail, their shape kept (the fit then
+    draws them back into the hand: the bundled human's finger tips all inside, 84% when they were scaled with the
+    hand instead, docs/accuracy.md)."""
     V, T = character_with_hands()
     bones = metarig_bones(shoulder_height=1.85)
     for side, s in (("L", 1), ("R", -1)):
@@ -89,13 +90,10 @@ def test_a_hand_with_fingers_is_scaled_with_them_to_the_fingertips():
                       "head": list(np.add(hand["tail"], (s * 0.01, 0, 0))),
                       "tail": list(np.add(hand["tail"], (s * 0.11, 0, -0.02)))})
     moved, _ = wrists.wrists_to_narrowing(bones, ARMS, LEGS, V, T)
-    after = {b["name"]: b for b in moved}
-    diagonal = np.linalg.norm(V.max(0) - V.min(0))
-    wrist_out = wrists.wrist_out(arm_tops.find_arm(V, T, arm_tops.frame(UP, (1, 0, 0)), 1, diagonal), diagonal)
+    before, after = ({b["name"]: b for b in rig} for rig in (bones, moved))
     for side in "LR":
-        wrist, tip = np.array(after[f"hand.{side}"]["head"]), np.array(after[f"finger.{side}"]["tail"])
-        along = np.subtract(after[f"hand.{side}"]["tail"], wrist)
-        along /= np.linalg.norm(along)
-        # the finger's tip, not the hand's, reaches the fingertips: from the wrist, the rest of the arm straightened
-        assert (tip - wrist) @ along == pytest.approx(1.6 - wrist_out)
-        assert np.linalg.norm(np.subtract(after[f"hand.{side}"]["tail"], wrist)) < 1.6 - wrist_out
+        shift = np.subtract(after[f"hand.{side}"]["tail"], before[f"hand.{side}"]["tail"])
+        assert np.linalg.norm(shift) > 0.05
+        for end in ("head", "tail"):
+            np.testing.assert_allclose(after[f"finger.{side}"][end], np.add(before[f"finger.{side}"][end], shift),
+                                       atol=1e-12)

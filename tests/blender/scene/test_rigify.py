@@ -458,6 +458,27 @@ def test_a_metarigs_wrists_go_to_where_the_arms_narrow_before_the_hands(empty_sc
     assert np.mean(off) < 0.015
 
 
+def test_rigifys_full_human_metarig_has_its_wrists_moved_and_its_fingers_kept_in_the_hands(empty_scene, addon):
+    """Rigify's full human metarig (fingers, face) in the bundled human: its wrists go where the arms narrow as the
+    basic metarig's do (0.5% and 0.7% of the diagonal from the artist's), and its fingers, moved with the hand's tail
+    to the fingertips, end inside the mitten hands, every tip (84% when they were scaled with the hand instead)."""
+    armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
+    artist = bs.world_ends(armature)
+    for obj in [armature, *meshes]:
+        bpy.data.objects.remove(obj)
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN, add_metarig="armature_human_metarig_add")
+    bs.select([body, metarig], metarig)
+    assert bpy.ops.object.cvt_fit_armature() == {"FINISHED"}
+    ends = bs.world_ends(metarig)
+    V, T = bs.world_vertices([body])
+    diagonal = np.linalg.norm(V.max(0) - V.min(0))
+    for side in "LR":
+        assert np.linalg.norm(ends[f"hand.{side}"][0] - artist[f"Palm.{side}"][0]) < 0.015 * diagonal, side
+    fingers = [name for name in ends if name.startswith(("f_", "thumb", "palm"))]
+    assert len(fingers) == 38
+    assert (bs.winding_numbers(np.array([ends[name][1] for name in fingers]), V, T) > 0.5).all()
+
+
 def test_a_metarig_lying_over_a_standing_character_keeps_its_legs(empty_scene, addon):
     """The metarig turned onto its back over the standing bundled human (squashed legs): its up runs through the
     character's depth, so the legs' rule is not applied (along that up it had stretched the legs across the body),

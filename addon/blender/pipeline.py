@@ -45,6 +45,26 @@ class PreparedFit:
         return FitJob(engine.fit_bones, arguments)
 
 
+def to_proportions(engine_bones, bones, soup):
+    """A Rigify metarig, placed, given the character's proportions before the fit, where the cells' centroids would
+    keep a human's: its legs shortened to the crotch (blender.crotch), its arms moved to the shoulders
+    (core.arm_tops), its wrists to where the arms narrow before the hands (core.wrists).
+    @return (the bone list, notes for the report)"""
+    notes = []
+    engine_bones, note = legs_to_crotch(engine_bones, bones, soup)
+    notes += [note] if note else []
+    arms, legs = arm_bases(bones), leg_bases(bones)
+    engine_bones, moved = arms_to_shoulders(engine_bones, arms, legs, soup.V, soup.T)
+    if moved is not None:
+        notes.append(f"Rigify metarig: its arms were moved to the shoulders found in the meshes, the upper arms' "
+                     f"heads by {moved:.4g} on average")
+    engine_bones, shifted = wrists_to_narrowing(engine_bones, arms, legs, soup.V, soup.T)
+    if shifted is not None:
+        notes.append(f"Rigify metarig: its wrists were moved along its forearms to where the arms narrow before the "
+                     f"hands, by {shifted:.4g} on average")
+    return engine_bones, notes
+
+
 def prepare(context, armature, meshes, options):
     """@throws FitError naming the problem; the scene is unchanged"""
     check_editable(armature, meshes, options)
@@ -93,16 +113,8 @@ def prepare(context, armature, meshes, options):
         notes.append(align_note)
     if options.move_bones and bones.is_metarig() and not any(bone["fixed"] for bone in engine_bones):
         # (bones kept where they are, Selected Bones' others, are not stretched either)
-        engine_bones, note = legs_to_crotch(engine_bones, bones, soup)
-        notes += [note] if note else []
-        engine_bones, moved = arms_to_shoulders(engine_bones, arm_bases(bones), leg_bases(bones), soup.V, soup.T)
-        if moved is not None:
-            notes.append(f"Rigify metarig: its arms were moved to the shoulders found in the meshes, the upper arms' "
-                         f"heads by {moved:.4g} on average")
-        engine_bones, shifted = wrists_to_narrowing(engine_bones, arm_bases(bones), leg_bases(bones), soup.V, soup.T)
-        if shifted is not None:
-            notes.append(f"Rigify metarig: its wrists were moved along its forearms to where the arms narrow before "
-                         f"the hands, by {shifted:.4g} on average")
+        engine_bones, proportion_notes = to_proportions(engine_bones, bones, soup)
+        notes += proportion_notes
     notes += other_armature_notes(armature, meshes) if options.bind else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, align=placement.align, notes=notes)

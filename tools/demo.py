@@ -68,9 +68,20 @@ def saved(figure, path, title):
     plt.close(figure)
 
 
+def front_and_side(ends):
+    """The world axes a picture projects onto, (across, up) for the front and (depth, up) for the side: across is
+    the horizontal axis nearer the armature's own left-right (its .L bones' heads less their .R namesakes'), so that a
+    character facing along X is drawn from its front too."""
+    pairs = [ends[name][0] - ends[name[:-2] + ".R"][0] for name in ends
+             if name.endswith(".L") and name[:-2] + ".R" in ends]
+    left = np.abs(np.sum(pairs, axis=0)) if pairs else np.array([1.0, 0.0, 0.0])
+    return ((0, 2), (1, 2)) if left[0] >= left[1] else ((1, 2), (0, 2))
+
+
 def picture(path, body, armature, fitted_names, title, reference=None):
-    """Mesh edges and bones projected front (XZ) and side (YZ): fitted bones solid, the bones that follow them
-    dotted, the file's own rig dashed grey; blue left (.L), red right (.R)."""
+    """Mesh edges and bones projected front and side (front_and_side: XZ and YZ for a character facing along Y):
+    fitted bones solid, the bones that follow them dotted, the file's own rig dashed grey; blue left (.L), red
+    right (.R)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -81,7 +92,7 @@ def picture(path, body, armature, fitted_names, title, reference=None):
     armature.data.pose_position = pose_position
     ends = bs.world_ends(armature)
     figure, axes = plt.subplots(1, 2, figsize=(12, 7), gridspec_kw={"width_ratios": [2.2, 1]})
-    for axis, (i, j), view in zip(axes, ((0, 2), (1, 2)), ("front", "side")):
+    for axis, (i, j), view in zip(axes, front_and_side(ends), ("front", "side")):
         axis.add_collection(LineCollection(V[T[:, [0, 1, 2, 0]]][:, :, [i, j]], colors="0.8", linewidths=0.4))
         for head, tail in (reference or {}).values():
             axis.plot([head[i], tail[i]], [head[j], tail[j]], color="0.45", lw=1, ls="--")

@@ -20,7 +20,7 @@ import numpy as np  # noqa: E402
 
 # (JSON field, legend, marker, colour)
 PATHS = (("reference_ms", "reference (whole-soup clipping, paper 4.2)", "o", "tab:red"),
-         ("pipeline_ms", "per-triangle pipeline (DESIGN.md)", "^", "tab:green"),
+         ("pipeline_ms", "per-triangle pipeline", "^", "tab:green"),
          ("local_ms", "local (cells touch only nearby triangles)", "D", "tab:purple"),
          ("fast_ms", "fast (library default)", "s", "tab:blue"))
 

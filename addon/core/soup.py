@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """All selected meshes as one triangle soup in world space, and the way back from the soup's vertices to each
-object's own vertices (DESIGN.md "Blender notes": concatenate, keep the offsets)."""
+object's own vertices (concatenated, each keeping its offset into the soup)."""
 
 from dataclasses import dataclass
 from typing import Optional

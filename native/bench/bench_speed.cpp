@@ -236,7 +236,7 @@ void time_hundred_samples(const Domain& domain, const NormalisedCase& n, const S
 }
 
 // Other clipping paths beside fast (the local clipper on closed soups) and reference, each with a column:
-// "pipeline", the per-triangle clipper of DESIGN.md.
+// "pipeline", the per-triangle clipper of docs/math.md ("Clipped cells").
 const std::vector<std::string> kOtherMethods = {"pipeline"};
 
 std::vector<std::pair<std::string, ClipMethod>> other_methods() {

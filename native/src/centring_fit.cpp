@@ -88,6 +88,15 @@ class NormalEquations {
 
 double largest_move(const Points& a, const Points& b) { return (a - b).rowwise().norm().maxCoeff(); }
 
+// The pose prior's part of C: sum_i |x_i - (s R x0_i + t)|^2, the start moved by the similarity that fits it best to
+// X (Umeyama), unweighted.
+double pose_energy(const Points& X, const Points& rest) {
+  const Eigen::Matrix4d similarity = Eigen::umeyama(rest.transpose(), X.transpose(), true);
+  const Points moved = ((rest * similarity.topLeftCorner<3, 3>().transpose()).rowwise() +
+                        similarity.topRightCorner<3, 1>().transpose());
+  return (X - moved).squaredNorm();
+}
+
 // The cells the centring asks of (centring_fit.h): each sample's Voronoi cell in the mesh, with cell_reach cut
 // across its bone to the square prism of half-side cell_reach about it, so that the bulk beyond a limb's root does
 // not draw the limb in. A segment none of whose samples' cut cells holds mesh (a bone far off) keeps whole cells,
@@ -323,6 +332,7 @@ Points centring_fit(const Domain& domain, const Points& start, const Segments& E
       }
       value += options.shape_weight *
                rigid_shape_energy(X, rest, neighbours, best_frame(X, rest, neighbours, options.local_scale));
+      if (pose_weight > 0) value += pose_weight * pose_energy(X, rest);
       system.factorise();
 
       // With the cells fixed, alternate the local step (rotations and scale of rigid_shape.h, the similarity of the

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -30,6 +31,7 @@ struct NonFiniteEnergy {};
 struct NonFiniteStep {};
 struct CollapsedStep {};
 struct EscapedStep {};
+struct EvaluationFailed {};  // the energy could not be evaluated: Objective::failure() holds why
 
 // How far the paper's energy may carry a joint, in the normalised units (the mesh's box centred, diagonal 1): a
 // mesh size beyond the box or beyond the farthest joint of the start, whichever is farther, along each axis. A
@@ -106,10 +108,18 @@ class Objective {
     for (Eigen::Index e = 0; e < E_.rows(); ++e)
       if (X.row(E_(e, 0)) == X.row(E_(e, 1))) throw CollapsedStep{};
     if (!X.allFinite()) throw NonFiniteStep{};  // Align First's exp scales can overflow
-    const Energy energy = evaluate_energy(domain_, X, E_, samples_, options_.gamma, options_.method, options_.threads,
-                                          options_.keep_rest_shape ? &rest_ : nullptr);
+    Energy energy;
+    try {
+      energy = evaluate_energy(domain_, X, E_, samples_, options_.gamma, options_.method, options_.threads,
+                               options_.keep_rest_shape ? &rest_ : nullptr);
+      grad = joints_.pull_back(theta, energy.gradient);
+    } catch (...) {
+      // Carried past minimise's catch-alls for the line search's own exceptions: a cell that failed to clip (or a
+      // CGAL precondition) is the fit's failure, not a minimum within rounding.
+      failure_ = std::current_exception();
+      throw EvaluationFailed{};
+    }
     ++result_.evaluations;
-    grad = joints_.pull_back(theta, energy.gradient);
     if (!std::isfinite(energy.value) || !grad.allFinite()) throw NonFiniteEnergy{};
     last_gradient_norm_ = energy.gradient.norm();
     if (energy.value < best_value_ && within_reach(X)) {
@@ -131,6 +141,7 @@ class Objective {
   }
 
   const Points& best() const { return best_; }
+  std::exception_ptr failure() const { return failure_; }
 
  private:
   bool within_reach(const Points& X) const { return X.cwiseAbs().maxCoeff() <= reach_; }
@@ -148,6 +159,7 @@ class Objective {
   double last_gradient_norm_ = 0;
   double best_value_ = std::numeric_limits<double>::infinity();
   Points best_;
+  std::exception_ptr failure_;
 };
 
 // One L-BFGS run with fixed samples (section 4); returns the best joints found.
@@ -177,6 +189,8 @@ Points minimise(const Domain& domain, const JointParametrisation& joints, const 
     result.warnings.push_back("an L-BFGS trial step collapsed a segment; the best joints seen were kept");
   } catch (const EscapedStep&) {
     escaped = true;  // the best joints seen are kept
+  } catch (const EvaluationFailed&) {
+    std::rethrow_exception(objective.failure());
   } catch (const std::invalid_argument&) {
     throw;
   } catch (const std::runtime_error&) {
@@ -361,8 +375,6 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
       }
     }
   }
-  const Energy final_energy = evaluate_energy(domain, joints, E, samples, options.gamma, options.method,
-                                              options.threads, options.keep_rest_shape ? &rest : nullptr);
   const Points P = sample_positions(joints, E, samples);
   if (!joints_moved && domain.tree) {
     // A segmentation of bones where they are takes them anywhere. With most of them outside the mesh (an armature
@@ -382,15 +394,21 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   result.samples = units.revert(P);
   result.sample_edge = samples.edge;
   result.sample_lambda = samples.lambda;
-  result.sample_centroid.resize(samples.size(), 3);
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    result.sample_mass.push_back(final_energy.cells[k].mass / std::pow(units.scale, 3));
-    result.sample_centroid.row(k) = final_energy.cells[k].centroid_or(P.row(k).transpose()).transpose();
-  }
-  result.sample_centroid = units.revert(result.sample_centroid);
-  if (result.energy_history.empty()) {
-    result.energy_history.push_back(units.energy_to_caller(final_energy.value));
-    result.gradient_norm_history.push_back(units.gradient_to_caller(final_energy.gradient.norm()));
+  if (joints_moved) {
+    // The final cells (a run that moves no joint computes none: its vertex groups need only the samples, and bones
+    // far beyond where cells can be computed to precision are still weighted).
+    const Energy final_energy = evaluate_energy(domain, joints, E, samples, options.gamma, options.method,
+                                                options.threads, options.keep_rest_shape ? &rest : nullptr);
+    result.sample_centroid.resize(samples.size(), 3);
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      result.sample_mass.push_back(final_energy.cells[k].mass / std::pow(units.scale, 3));
+      result.sample_centroid.row(k) = final_energy.cells[k].centroid_or(P.row(k).transpose()).transpose();
+    }
+    result.sample_centroid = units.revert(result.sample_centroid);
+    if (result.energy_history.empty()) {
+      result.energy_history.push_back(units.energy_to_caller(final_energy.value));
+      result.gradient_norm_history.push_back(units.gradient_to_caller(final_energy.gradient.norm()));
+    }
   }
   const bool by_heat = options.segmentation == Segmentation::heat ||
                        (options.segmentation == Segmentation::automatic && V.rows() <= heat_vertex_limit);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <limits>
+#include <vector>
 
 #include "graphcvt/domain.h"
 #include "graphcvt/surface_distance.h"
@@ -57,13 +58,22 @@ std::optional<MirrorPlane> mirror_plane(const std::function<bool(const Vec3&)>& 
                                         const Triangles& T, double min_share, int probes) {
   if (V.rows() == 0 || T.rows() == 0) return std::nullopt;
   const auto [lo, hi] = soup_bounding_box(V, T);
-  const Eigen::Index stride = std::max<Eigen::Index>(1, V.rows() / std::max(1, probes));
+  // The probes are vertices of triangles, as the box is: loose vertices (in no face) say nothing of the surface's
+  // symmetry, and counted they switched Mirror off for a symmetric mesh and moved its bones.
+  std::vector<bool> in_face(V.rows(), false);
+  for (Eigen::Index t = 0; t < T.rows(); ++t)
+    for (int c = 0; c < 3; ++c) in_face[T(t, c)] = true;
+  std::vector<Eigen::Index> face_vertices;
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    if (in_face[i]) face_vertices.push_back(i);
+  const std::size_t stride = std::max<std::size_t>(1, face_vertices.size() / std::max(1, probes));
   std::optional<MirrorPlane> best;
   double best_share = 0;
   for (int axis = 0; axis < 3; ++axis) {
     const MirrorPlane plane{axis, 0.5 * (lo[axis] + hi[axis])};
     int probed = 0, matched = 0;
-    for (Eigen::Index i = 0; i < V.rows(); i += stride, ++probed) matched += near_surface(plane.mirrored(V.row(i)));
+    for (std::size_t k = 0; k < face_vertices.size(); k += stride, ++probed)
+      matched += near_surface(plane.mirrored(V.row(face_vertices[k])));
     const double share = static_cast<double>(matched) / probed;
     if (share >= min_share && share > best_share) best_share = share, best = plane;  // ties: the earlier axis
   }

@@ -1,4 +1,4 @@
-// Bones to a graph of joints and segments, and fitted joints back to bones (DESIGN.md "Armature to graph").
+// Bones to a graph of joints and segments, and fitted joints back to bones (docs/math.md, "Armature to graph").
 #include "graphcvt/skeleton.h"
 
 #include <Eigen/Geometry>
@@ -15,7 +15,7 @@
 namespace graphcvt {
 namespace {
 
-// Ends closer than this fraction of the armature size are one joint (DESIGN.md).
+// Ends closer than this fraction of the armature size are one joint (docs/math.md, "Armature to graph").
 constexpr double kMergeFraction = 1e-6;
 
 std::string bone_label(const Bone& bone) { return "bone '" + bone.name + "'"; }
@@ -212,7 +212,8 @@ std::pair<int, int> link_of(const std::vector<Bone>& bones, const std::vector<in
 }
 
 // A child not glued to its fitted ancestor A still belongs to A's part of the body: the link segment from A's
-// nearer end keeps the graph connected, so the fit cannot pull the child away from A (DESIGN.md).
+// nearer end keeps the graph connected, so the fit cannot pull the child away from A (docs/math.md, "Armature to
+// graph").
 void add_links(const std::vector<Bone>& bones, const std::vector<int>& parents, const std::vector<bool>& fitted,
                const SkeletonGraph& graph, SegmentList& segments) {
   for (const int child : graph.fitted_bones) {

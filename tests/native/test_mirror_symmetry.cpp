@@ -51,6 +51,19 @@ TEST(mirror_symmetry, the_plane_of_a_symmetric_solid_is_found_and_an_asymmetric_
   EXPECT_FALSE(mirror_plane(random.V, random.T, 0.01));
 }
 
+// Blender meshes keep vertices in no face. Probed, as many loose vertices as the surface has, all on one side inside
+// the solid, had switched Mirror off (no plane matched half the probes) and moved a symmetric mesh's bones.
+TEST(mirror_symmetry, loose_vertices_do_not_hide_the_plane) {
+  const Mesh y = y_solid(2, 0.4);
+  Mesh loose = y;
+  loose.V.conservativeResize(2 * y.V.rows(), 3);
+  for (Eigen::Index i = y.V.rows(); i < loose.V.rows(); ++i) loose.V.row(i) = Vec3(0.1, 0.05, 0.01 * (i % 100));
+  const auto plane = mirror_plane(loose.V, loose.T, 0.005 * 2);
+  ASSERT_TRUE(plane);
+  EXPECT_EQ(plane->axis, 0);
+  EXPECT_NEAR(plane->offset, 0, 1e-12);
+}
+
 // A T: a vertical spine 0-1-2 on the plane x = 0 and two arms 1-3, 1-4, every joint a little off.
 Points t_joints() {
   Points X(5, 3);

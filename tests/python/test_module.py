@@ -298,6 +298,19 @@ def test_weights_only_says_when_most_bones_lie_outside_the_mesh(character):
            "theirs (is the armature placed on the character?)" in warnings(shift)
 
 
+def test_weights_only_weights_bones_far_beyond_where_cells_can_be_computed(slab):
+    """A run that moves no joint computes no cells: its groups need only the samples. It had computed the final
+    cells anyway, and refused bones a million mesh sizes off with a message about cells, which the heat weights."""
+    V, T = slab
+    for x in (5.0, 5e9):
+        bones = [dict(name="a", head=(x, 0, 0), tail=(x, 0, 0.1)), dict(name="b", parent="a", head=(x, 0, 0.1),
+                                                                         tail=(x, 0, 0.2), connected=True)]
+        r = graphcvt.fit_bones(V, T, bones, move_joints=False, threads=1)
+        assert r["iterations"] == 0 and len(r["vertex_labels"]) == len(V), x
+        assert np.isfinite(r["vertex_weights"]).all() and np.allclose(r["vertex_weights"].sum(1), 1), x
+        assert any("outside the mesh" in w for w in r["warnings"]), x
+
+
 def test_faces_across_tells_a_rig_turned_a_quarter_from_one_turned_a_half(character):
     """The bundled human's rig faces as its mesh does; turned a quarter about z its left-right axis is the mesh's
     front-back one (Align First would turn it back), turned a half it is along the mesh's own again."""

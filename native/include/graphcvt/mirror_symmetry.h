@@ -36,8 +36,8 @@ std::optional<MirrorPlane> mirror_plane(const std::function<bool(const Vec3&)>& 
                                         const Triangles& T, double min_share = 0.9, int probes = 2000);
 
 // The other side's name by Blender's rules (BLI_string_flip_side_name): a side letter L/R (l/r) after or before a
-// separator ". _ -" or a space at the name's end or start, else Left/Right (left/right, LEFT/RIGHT) anywhere; a
-// trailing ".001" number stays. Empty when the name names no side.
+// separator ". _ -" or a space at the name's end or start, else Left/Right (left/right, LEFT/RIGHT) starting or
+// ending it; a trailing ".001" number stays. Empty when the name names no side.
 std::string flipped_side_name(const std::string& name);
 
 // Pairs (i, j) of joints that are each other's mirror image, (i, i) for a joint on the plane. `known` pairs come

@@ -1,4 +1,4 @@
-// From an armature's bone list to a graph of joints and segments, and back (DESIGN.md "Armature to graph").
+// From an armature's bone list to a graph of joints and segments, and back (docs/math.md, "Armature to graph").
 #pragma once
 
 #include <string>

@@ -18,7 +18,7 @@ from ..core.leg_tops import legs_up, meshes_stand, thigh_heads
 from ..core.metarig import arm_bases, leg_bases, metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
-from ..core.summary import report_entry, summary_line
+from ..core.summary import empty_groups_note, report_entry, summary_line
 from ..core.weighted_rig import weighted_rig_options
 from ..core.wrists import wrists_to_narrowing
 from .crotch import legs_to_crotch
@@ -172,6 +172,7 @@ def apply(context, prepared, result):
         check_shared_data([obj.name for obj in prepared.meshes], [obj.data.name_full for obj in prepared.meshes],
                           members)
     locked = locked_group_notes(prepared.meshes, members) if members is not None else []
+    empty = empty_groups_note(result["bone_names"], bones, weights) if members is not None else None
     snapshot = Snapshot(prepared.armature, prepared.meshes)
     try:
         if options.move_bones:
@@ -188,7 +189,7 @@ def apply(context, prepared, result):
         raise FitError(f"writing the fit failed, the scene was put back: {describe_error(error)}") from error
     entry = report_entry(result, prepared.armature.name, [obj.name for obj in prepared.meshes],
                          len(prepared.soup.V), len(prepared.soup.T))
-    entry["warnings"][:0] = prepared.notes + locked
+    entry["warnings"][:0] = prepared.notes + locked + ([empty] if empty else [])
     return entry
 
 

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""An armature's bones as the engine's bone list (DESIGN.md "Armature to graph"), and the engine's new bone ends
+"""An armature's bones as the engine's bone list (docs/math.md, "Armature to graph"), and the engine's new bone ends
 back in armature space, checked before anything is written."""
 
 from dataclasses import dataclass, field
@@ -64,6 +64,14 @@ class ArmatureBones:
         return [name for name, d in zip(self.names, self.deform)
                 if d and self.group_weights.get(name, HELPER_WEIGHT) < HELPER_WEIGHT]
 
+    def ungrouped(self):
+        """Where the meshes are bound and weighted to this armature (it is their own rig), the deform bones in none of
+        their groups. They deform nothing: IK and pole targets, a root. Fitted, the bundled character's pole targets
+        were drawn from in front of its knees into them, and each was given a group of 7 knee vertices."""
+        if not (self.bound and self.weighted()):
+            return []
+        return [name for name, d in zip(self.names, self.deform) if d and name not in self.group_weights]
+
     def leaf_ends(self):
         """The deform bones that 'DEFORM' leaves out as chain-end markers (LEAF_END_SUFFIX): a leaf, or a bone all of
         whose children are such markers (Mixamo's HeadTop_End, with the FBX's HeadTop_End_end after it); but one
@@ -98,15 +106,18 @@ class ArmatureBones:
         return found if len(found) < len(fitted) else []
 
     def left_out(self, which):
-        """The deform bones the fit leaves out: the helpers and Rigify's heel pivots, but those the user selected
-        ('SELECTED')."""
+        """The deform bones the fit leaves out: the helpers, the leaf ends, Rigify's heel pivots and, with 'DEFORM',
+        the bones in no group of the meshes bound to the armature; with 'SELECTED', none the user selected."""
         if which not in ("DEFORM", "SELECTED"):
             raise FitError(f"unknown bone choice '{which}'")
         chosen = {name for name, chose in zip(self.names, self.selected) if chose} if which == "SELECTED" else set()
         # Not selected, a bone the meshes are weighted to stays; one without a group (a chain's `_end` leaf) has no
         # weights to keep in step with the others, and follows.
-        ungrouped = [name for name, d in zip(self.names, self.deform) if d and name not in self.group_weights
-                     and name not in chosen] if which == "SELECTED" and self.weighted() else []
+        if which == "SELECTED":
+            ungrouped = [name for name, d in zip(self.names, self.deform) if d and name not in self.group_weights
+                         and name not in chosen] if self.weighted() else []
+        else:
+            ungrouped = [name for name in self.ungrouped() if name not in self.leaf_ends()]
         return {"helpers": [name for name in self.helpers() if name not in chosen],
                 "leaf ends": [name for name in self.leaf_ends() if name not in chosen],
                 "heel pivots": [name for name in heel_pivots(self) if name not in chosen], "ungrouped": ungrouped}
@@ -120,6 +131,9 @@ class ArmatureBones:
             notes.append(f"{kept}, weighted by less than one vertex's worth: {', '.join(left_out['helpers'])}")
         if left_out["leaf ends"]:
             notes.append(f"{kept}, leaf bones marking where a chain ends: {', '.join(left_out['leaf ends'])}")
+        if which == "DEFORM" and left_out["ungrouped"]:
+            notes.append(f"{kept}, in no vertex group of the meshes bound to the armature: "
+                         f"{', '.join(left_out['ungrouped'])}")
         if left_out["heel pivots"]:
             notes.append(f"not fitted, Rigify's heel pivots (they follow their feet): "
                          f"{', '.join(left_out['heel pivots'])}")

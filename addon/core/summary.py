@@ -1,6 +1,25 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """What one fit did, as the status-bar line and as a JSON-ready report entry."""
 
+import numpy as np
+
+
+def counted(count, noun):
+    """'1 bone', '2 bones'."""
+    return f"{count} {noun}{'' if count == 1 else 's'}"
+
+
+def empty_groups_note(bone_names, bones, weights):
+    """The report's line for the bones whose groups hold no vertex, or None. Such a bone's part of the mesh went
+    to its neighbours (a bone on another's place, a finger left outside a hand): it deforms nothing.
+
+    @param bones, weights the written weights: per vertex, indices into bone_names and their weights"""
+    held = set(np.asarray(bones)[np.asarray(weights) > 0].ravel().tolist())
+    empty = [name for k, name in enumerate(bone_names) if k not in held]
+    if not empty:
+        return None
+    return f"no vertex went to {counted(len(empty), 'bone')}, whose groups are empty: {', '.join(empty)}"
+
 
 def moved_bones(result):
     """The bones the fit moved: those with groups but the fixed ones (Selected Bones' unselected bones; the
@@ -10,11 +29,11 @@ def moved_bones(result):
 
 
 def summary_line(result, mesh_count, moved=True):
-    meshes = f"{mesh_count} mesh{'es' if mesh_count != 1 else ''}"
+    meshes = f"{mesh_count} mesh{'es' if mesh_count != 1 else ''}"  # (not counted(): "meshs")
     if not moved:
-        return (f"Weighted {meshes} to {len(result['bone_names'])} bones (bones kept where they are): "
+        return (f"Weighted {meshes} to {counted(len(result['bone_names']), 'bone')} (bones kept where they are): "
                 f"{result['seconds']:.2f} s")
-    return (f"Fitted {len(moved_bones(result))} bones into {meshes}: "
+    return (f"Fitted {counted(len(moved_bones(result)), 'bone')} into {meshes}: "
             f"{len(result['samples'])} samples, {result['iterations']} iterations, "
             f"energy {result['energy']:.4g}, {result['seconds']:.2f} s")
 

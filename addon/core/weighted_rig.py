@@ -9,7 +9,7 @@ limbs may turn, and it is placed only where it stands clearly off them (core.aut
 Measured (docs/accuracy.md, "The add-on's defaults"): the 76 characters' own rigs, scaled by 0.85 and jittered,
 end at 2.42% of the diagonal with their limbs free to turn and no Align First, and at 1.86% held and aligned. In
 Blender (the Chick, the Horse and Male_Casual, their rigs scaled by 0.8 and moved by 5% of the diagonal, their FBX
-leaf bones following): 2.39%, 4.90% and 1.72% against 0.30%, 1.67% and 0.53%."""
+leaf bones, pole targets and roots following): 2.39%, 5.06% and 1.60% against 0.30%, 1.65% and 0.58%."""
 
 from dataclasses import replace
 

@@ -86,6 +86,25 @@ def test_deform_leaves_out_a_helper_the_meshes_weight_by_a_trace():
 
 
 
+def test_deform_leaves_out_the_bones_in_no_group_of_meshes_bound_to_the_armature():
+    """The meshes' own rig (bound and weighted): a deform bone in none of their groups deforms nothing (a pole
+    target), and 'DEFORM' leaves it out, naming it; a template over meshes weighted to another rig (not bound) fits
+    it, and 'SELECTED' fits it where the user chose it."""
+    bones = armature(deform=(True, True, True))
+    bones.group_weights = {"root": 40.0, "arm": 240.0}
+    assert bones.ungrouped() == [] and all(b["fit"] for b in bones.engine_bones("DEFORM"))
+    bones.bound = True
+    assert bones.ungrouped() == ["ik"]
+    assert [b["fit"] for b in bones.engine_bones("DEFORM")] == [True, True, False]
+    assert bones.left_out_notes("DEFORM", True) == \
+        ["not fitted (they follow their parents), in no vertex group of the meshes bound to the armature: ik"]
+    bones.selected = [False, True, True]
+    assert [b["fit"] for b in bones.engine_bones("SELECTED")] == [True, True, True]
+    assert bones.left_out_notes("SELECTED", True) == []
+    bones.group_weights = {"root": 0.2}  # bound, but weighted by no more than a trace: nothing is left out so
+    assert bones.ungrouped() == []
+
+
 def test_the_report_names_the_bones_deform_leaves_out():
     bones = armature(deform=(True, True, True))
     bones.group_weights = {"root": 0.48, "arm": 240.0}

@@ -40,3 +40,20 @@ def test_report_entry_is_plain_json():
     entry = summary.report_entry(RESULT, "Armature", ["Body", "Eyes"], 100, 196)
     assert json.loads(json.dumps(entry)) == entry
     assert entry["bones_fitted"] == 2 and entry["samples"] == 37 and entry["meshes"] == ["Body", "Eyes"]
+
+
+def test_one_bone_is_not_bones():
+    one = dict(RESULT, bone_names=["a"])
+    assert summary.summary_line(one, 1).startswith("Fitted 1 bone into 1 mesh: ")
+    assert summary.summary_line(one, 1, moved=False).startswith("Weighted 1 mesh to 1 bone (")
+
+
+def test_bones_whose_groups_hold_no_vertex_are_named():
+    names = ["hips", "spine", "thumb", "palm"]
+    groups = np.array([[0, 1, -1], [1, 3, -1], [0, 2, -1]])
+    weights = np.array([[0.7, 0.3, 0], [1.0, 0.0, 0], [0.9, 0.1, 0]])  # palm listed with weight 0 only
+    assert summary.empty_groups_note(names, groups, weights) == "no vertex went to 1 bone, whose groups are empty: palm"
+    assert summary.empty_groups_note(names[:3], groups[[0, 2]], weights[[0, 2]]) is None
+    labels = np.array([0, 0, 1])  # hard weights: one label per vertex, weight 1
+    assert summary.empty_groups_note(names, labels, np.ones(3)) == \
+        "no vertex went to 2 bones, whose groups are empty: thumb, palm"

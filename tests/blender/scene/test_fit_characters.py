@@ -86,8 +86,8 @@ def test_one_undo_restores_bones_and_groups(displaced):
 def test_the_defaults_hold_and_align_a_rig_the_meshes_are_weighted_to(name, empty_scene, addon):
     """Keep Pose's Auto (core.weighted_rig): the character's own rig, moved away, is weighted to by its meshes, so
     the defaults hold its pose and take Align First, exactly as Keep Pose On and Align First On do, and bring it
-    much closer than letting its limbs turn (measured: Chick 0.30% against 2.39% of the diagonal, Horse 1.67%
-    against 4.90%, Male_Casual 0.53% against 1.72%). Without its groups the same rig is a template, and so is a copy
+    much closer than letting its limbs turn (measured: Chick 0.30% against 2.39% of the diagonal, Horse 1.65%
+    against 5.06%, Male_Casual 0.58% against 1.60%). Without its groups the same rig is a template, and so is a copy
     of it, whose bones' names the groups bear but to which the meshes are not bound."""
     def fitted(options, groups=True, copy=False):
         for obj in list(bpy.data.objects):

@@ -60,8 +60,10 @@ def test_a_half_with_a_mirror_modifier_weights_as_the_whole_and_its_mirror_follo
     distances = np.linalg.norm(positions[:, None, :] - whole_positions[None, :, :], axis=2)
     nearest = distances.argmin(axis=1)
     assert distances.min(axis=1).max() < 1e-6  # each vertex of the half is the body's vertex there
-    for name, weights in halves.items():  # the half's vertices weighted as the whole body's are
-        assert np.abs(weights - whole[name][nearest]).max() < 0.1, name
+    for name, weights in halves.items():  # the half's vertices weighted as the whole body's are (the whole,
+        # weighted to its own rig, gives its root, in no group of the FBX, none; the half, in no group, gives it one)
+        theirs = whole[name][nearest] if name in whole else np.zeros(len(nearest))
+        assert np.abs(weights - theirs).max() < 0.1, name
     off_the_middle = positions[:, 0] > 0.02 * np.linalg.norm(np.subtract(*bs.bbox(whole_positions)))
     assert not any(weights[off_the_middle].any() for name, weights in halves.items() if name.endswith(".R"))
 

@@ -64,6 +64,32 @@ def flattened(obj):
     return not stretches[-1] > FLAT_SCALE * stretches[0]
 
 
+# The transform channels an object's action can key, by the rotation mode that reads each rotation channel.
+ROTATION_CHANNELS = {"rotation_quaternion": ("QUATERNION",), "rotation_axis_angle": ("AXIS_ANGLE",),
+                     "rotation_euler": ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX")}
+SCALE_AND_PLACE_CHANNELS = ("location", "scale", "delta_location", "delta_scale", "delta_rotation_euler",
+                            "delta_rotation_quaternion")
+
+
+def moved_off_its_keys(obj, frame):
+    """The transform channels that the object's action keys but that now hold other values: it was moved since it
+    was keyed, and Blender puts it back at the keys when it next evaluates the animation, which the fit's Edit Mode
+    brings. Not judged where NLA strips blend in (the action alone does not say where they put it)."""
+    animation = obj.animation_data
+    if animation is None or animation.action is None or len(animation.nla_tracks) > 0:
+        return []
+    moved = set()
+    for curve in animation.action.fcurves:
+        path = curve.data_path
+        reads = path in SCALE_AND_PLACE_CHANNELS or obj.rotation_mode in ROTATION_CHANNELS.get(path, ())
+        if curve.mute or not reads or curve.array_index >= len(getattr(obj, path)):
+            continue
+        keyed, now = curve.evaluate(frame), getattr(obj, path)[curve.array_index]
+        if abs(keyed - now) > 1e-5 * max(1.0, abs(keyed)):
+            moved.add(path)
+    return sorted(moved)
+
+
 def check_editable(armature, meshes, options):
     """Everything the fit will write must be writable, checked before anything is computed: the armature's bones
     with Move Bones, the meshes' groups with Vertex Groups, their modifier and parent with Bind."""
@@ -88,6 +114,18 @@ def check_editable(armature, meshes, options):
             scale = ", ".join(f"{s:g}" for s in obj.matrix_world.to_scale())
             raise FitError(f"'{obj.name}' is scaled flat in the world (scale {scale}): give it (and its parents) a "
                            "scale that is not (nearly) zero along any axis")
+    frame = bpy.context.scene.frame_current + bpy.context.scene.frame_subframe
+    placing = []  # the objects and every parent that places them
+    for obj in [armature, *meshes]:
+        while obj is not None and obj not in placing:
+            placing.append(obj)
+            obj = obj.parent
+    for obj in placing:
+        channels = moved_off_its_keys(obj, frame)
+        if channels:
+            raise FitError(f"'{obj.name}' was moved since its transform was keyed ({', '.join(channels)}), and "
+                           "Blender puts it back at its keys when the fit edits the bones: insert a keyframe (I) or "
+                           "clear its animation first")
     for obj in [armature, *meshes]:
         # The fit writes in object mode. ModeGuard leaves the active object's mode; another object still in edit
         # mode (several can be) would refuse its vertex groups after the bones were written, and the put-back too.

@@ -210,3 +210,28 @@ def test_a_selected_bone_out_of_sight_is_not_chosen(chick):
         bone.layers = [k == 1 for k in range(32)]
         armature.data.layers = [k == 0 for k in range(32)]
         fails_unchanged(armature, meshes, "no bones to fit", bones='SELECTED')
+
+
+@pytest.mark.parametrize("which", ["armature", "mesh's parent"])
+def test_an_object_moved_since_its_transform_was_keyed(chick, which):
+    """Blender puts an animated transform back at its keys when it next evaluates the animation, which the fit's Edit
+    Mode brings: an armature moved (or scaled) since it was keyed had its bones fitted against the transform it was
+    then put back from, and they ended 1.25 times too big or a unit off. Keyed where it stands, it fits."""
+    armature, meshes = chick
+    obj = armature
+    if which != "armature":
+        obj = bpy.data.objects.new("Holder", None)  # an empty that places the mesh
+        bpy.context.scene.collection.objects.link(obj)
+        world = meshes[0].matrix_world.copy()
+        meshes[0].parent = obj
+        meshes[0].matrix_world = world
+    obj.keyframe_insert("location")
+    obj.keyframe_insert("scale")
+    obj.location.x += 0.1
+    obj.scale.y *= 0.9
+    bpy.context.view_layer.update()
+    fails_unchanged(armature, meshes, f"'{obj.name}' was moved since its transform was keyed \\(location, scale\\), "
+                                      "and Blender puts it back at its keys when the fit edits the bones")
+    obj.keyframe_insert("location")
+    obj.keyframe_insert("scale")
+    assert bpy.ops.object.cvt_fit_armature() == {'FINISHED'}

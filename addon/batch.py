@@ -159,6 +159,23 @@ def jobs(scene, arguments):
     return [(armature, meshes)]
 
 
+def check_writable(flag, path):
+    """Before the fit: a path whose directory cannot be made or written to is refused then, not after a long fit.
+    @throws ArgumentError naming the flag and the path"""
+    try:
+        if path.is_dir():  # Blender would move the directory aside and save under its name
+            raise ArgumentError(f"{flag} {path} is a directory: name a file")
+        existing = path.resolve().parent
+        while not existing.exists():
+            existing = existing.parent
+    except OSError as error:  # "[Errno 36] File name too long: '...'" named no flag
+        raise ArgumentError(f"{flag} {path}: {error.strerror}") from None
+    if not existing.is_dir():
+        raise ArgumentError(f"{flag} {path}: '{existing}' is not a directory")
+    if not os.access(existing, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise ArgumentError(f"{flag} {path}: permission denied")
+
+
 def opened_report(path):
     """The report file, opened before the .blend is saved: a report that cannot be written leaves nothing saved."""
     try:
@@ -175,11 +192,8 @@ def main(argv):
     options_module = import_module(".core.options", package.__name__)
     arguments = parse_arguments(argv, options_module.FitOptions())
     for flag, path in (("--output", arguments.output), ("--report", arguments.report)):
-        try:
-            if path is not None and path.is_dir():  # Blender would move the directory aside and save under its name
-                raise ArgumentError(f"{flag} {path} is a directory: name a file")
-        except OSError as error:  # "[Errno 36] File name too long: '...'" named no flag
-            raise ArgumentError(f"{flag} {path}: {error.strerror}") from None
+        if path is not None:
+            check_writable(flag, path)
     pipeline = import_module(".blender.pipeline", package.__name__)
     options = options_module.FitOptions(
         move_bones=not arguments.weights_only, model=arguments.model.upper(), keep_pose=arguments.keep_pose.upper(),
@@ -199,6 +213,8 @@ def main(argv):
         except Exception as error:
             raise RuntimeError(f"armature '{armature.name}': {pipeline.describe_error(error)}") from error
         print(f"batch.py: {armature.name}: {line}")
+        for warning in entry["warnings"]:  # what the operator reports as warnings (also in --report)
+            print(f"batch.py: {armature.name}: warning: {' '.join(warning.split())}", file=sys.stderr)
         entries.append(entry)
     report = None if arguments.report is None else opened_report(arguments.report)
     try:

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -123,11 +124,20 @@ Arguments parse_arguments(int argc, char** argv) {
   return args;
 }
 
+// Before the fit: an output that cannot be written is found then, not after a long fit. Opened to append, an
+// existing file keeps its contents (a fit that fails loses nothing); one made by the check is removed.
+void check_writable(const std::string& path) {
+  const bool existed = std::ifstream(path).good();
+  if (!std::ofstream(path, std::ios::app)) throw std::runtime_error("cannot write '" + path + "'");
+  if (!existed) std::remove(path.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
     const Arguments args = parse_arguments(argc, argv);
+    if (!args.output.empty()) check_writable(args.output);
     const graphcvt::MeshFile mesh = graphcvt::read_mesh(args.mesh);
     const std::vector<graphcvt::Bone> bones = graphcvt::read_skeleton_json(args.skeleton);
     const graphcvt::BoneFitResult result =

@@ -238,7 +238,10 @@ PYBIND11_MODULE(graphcvt, m) {
         validate_soup(vertices, triangles);
         validate_graph(joints, segments);
         std::vector<int> labels;
-        if (segmentation_from_name(segmentation) == Segmentation::heat) {
+        const Segmentation chosen = segmentation_from_name(segmentation);
+        if (chosen == Segmentation::automatic)  // fit()'s choice by the vertex count; here the caller chooses
+          throw std::invalid_argument("segment_labels takes segmentation 'heat' or 'cells', not 'automatic'");
+        if (chosen == Segmentation::heat) {
           HeatOptions options;
           options.source_weight = source_weight;
           options.threads = thread_count;

@@ -38,6 +38,7 @@ CASES = {
     "self_loop": "expect(ValueError, 'self-loop', lambda: graphcvt.fit(V, T, X, np.array([[0, 1], [2, 2]])))",
     "zero_length": "X[2] = X[1]; expect(ValueError, 'zero length', lambda: graphcvt.fit(V, T, X, E))",
     "duplicate_segment": "expect(ValueError, 'duplicates', lambda: graphcvt.fit(V, T, X, np.array([[0, 1], [1, 2], [2, 1]])))",
+    "labels_automatic": "expect(ValueError, \"segmentation 'heat' or 'cells', not 'automatic'\", lambda: graphcvt.segment_labels(V, T, X, E, segmentation='automatic', h=0.1))",
     "bad_method": "expect(ValueError, \"unknown clipping method 'slow'\", lambda: graphcvt.fit(V, T, X, E, method='slow'))",
     "bad_h": "expect(ValueError, 'h must be finite and positive', lambda: graphcvt.fit(V, T, X, E, h=-1.0))",
     "bad_sample_lambda": "expect(ValueError, 'lambda outside', lambda: graphcvt.energy(V, T, X, E, np.array([0]), np.array([1.5])))",

@@ -117,6 +117,22 @@ def test_mesh_without_volume(cli, character, tmp_path):
     one_line_error(run(cli, plane, character[1]), "no volume")
 
 
+def test_an_output_that_cannot_be_written_is_refused_before_the_fit(cli, character, tmp_path):
+    """Found before the fit, not after it (which on a big mesh is minutes); an output that exists keeps its
+    contents when the fit then fails, and a check that made the file removes it."""
+    blocked = tmp_path / "file"
+    blocked.write_text("")
+    r = run(cli, *character, "-o", blocked / "result.json")
+    one_line_error(r, f"cannot write '{blocked / 'result.json'}'")
+    assert "fitted" not in r.stderr
+    kept = tmp_path / "kept.json"
+    kept.write_text("mine\n")
+    one_line_error(run(cli, tmp_path / "nope.obj", character[1], "-o", kept), "does not exist")
+    assert kept.read_text() == "mine\n"
+    one_line_error(run(cli, tmp_path / "nope.obj", character[1], "-o", tmp_path / "new.json"), "does not exist")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file", "kept.json"]
+
+
 def usage_error(r, text):
     """A usage error: exit 2 and one line on stderr, the usage itself left to --help."""
     assert r.returncode == 2, (r.returncode, r.stderr)

@@ -99,6 +99,9 @@ def test_batch_holds_the_pose_of_a_rig_its_meshes_are_weighted_to(chick_file, tm
     said = "the meshes are bound and weighted to 'Armature'"
     assert any(w.startswith(f"Keep Pose (Auto): {said}") for w in warnings) == auto
     assert any(w.startswith(f"Align First (Auto): {said}") for w in warnings) == held
+    # the same warnings on stderr, one line each, as the operator reports them
+    printed = [line for line in completed.stderr.splitlines() if line.startswith("batch.py: Armature: warning: ")]
+    assert printed == [f"batch.py: Armature: warning: {' '.join(w.split())}" for w in warnings]
 
 
 @pytest.mark.parametrize("arguments, message", [
@@ -155,16 +158,19 @@ def test_an_output_that_is_a_directory_is_refused(chick_file, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"] and (directory / "keep.txt").read_text() == "mine\n"
 
 
-def test_a_report_that_cannot_be_written_leaves_nothing_saved(chick_file, tmp_path):
+@pytest.mark.parametrize("flag", ["--report", "--output"])
+def test_a_path_that_cannot_be_written_is_refused_before_the_fit(chick_file, tmp_path, flag):
+    """A file where the folder would be: found only once the fit had run, which on a big character is minutes."""
     blend, _ = chick_file
     blocked = tmp_path / "file"
-    blocked.write_text("")  # a file where the report's folder would be
-    completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", "--output", tmp_path / "never.blend",
-                          "--report", blocked / "report.json")
-    assert completed.returncode == 1
-    error, = our_errors(completed)
-    assert f"--report {blocked / 'report.json'}:" in error
-    assert not (tmp_path / "never.blend").exists()
+    blocked.write_text("")
+    paths = {"--output": tmp_path / "never.blend", "--report": tmp_path / "report.json"}
+    paths[flag] = blocked / "sub" / "out"
+    completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", *(x for f, p in paths.items() for x in (f, p)))
+    assert completed.returncode == 2
+    assert our_errors(completed) == [f"batch.py: error: {flag} {paths[flag]}: '{blocked}' is not a directory"]
+    assert "Fitted" not in completed.stdout
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]
 
 
 def test_a_file_blender_cannot_save_is_named_in_one_line(chick_file, tmp_path):

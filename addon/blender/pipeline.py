@@ -23,7 +23,7 @@ from ..core.weighted_rig import weighted_rig_options
 from ..core.wrists import wrists_to_narrowing
 from .crotch import legs_to_crotch
 from .modes import ModeGuard
-from .scene_read import check_editable, other_armature_notes, read_bones, read_meshes
+from .scene_read import check_editable, other_armature_notes, read_bones, read_meshes, reparent_notes
 from .scene_write import bind, write_rest_pose, write_vertex_groups
 from .snapshot import Snapshot
 
@@ -115,7 +115,7 @@ def prepare(context, armature, meshes, options):
         # (bones kept where they are, Selected Bones' others, are not stretched either)
         engine_bones, proportion_notes = to_proportions(engine_bones, bones, soup)
         notes += proportion_notes
-    notes += other_armature_notes(armature, meshes) if options.bind else []
+    notes += other_armature_notes(armature, meshes) + reparent_notes(armature, meshes) if options.bind else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
                        engine_bones=engine_bones, soup=soup, align=placement.align, notes=notes)
 

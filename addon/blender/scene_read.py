@@ -279,3 +279,10 @@ def other_armature_notes(armature, meshes):
             notes.append(f"mesh '{obj.name}' keeps its Armature modifier for {listed}: it follows that armature too "
                          f"(remove the modifier to leave it)")
     return notes
+
+
+def reparent_notes(armature, meshes):
+    """Warnings for meshes that Bind takes from another parent (an empty of an imported hierarchy): it parents them
+    to the armature, keeping them where they are in the world."""
+    return [f"mesh '{obj.name}' was parented to '{obj.parent.name}': Bind parented it to '{armature.name}' instead "
+            f"(where it is in the world kept)" for obj in meshes if obj.parent is not None and obj.parent != armature]

@@ -77,8 +77,8 @@ def first_placement(choice, joints, vertices, faces_across=lambda placement: Fal
     off = np.linalg.norm((joints_high + joints_low) / 2 - (high + low) / 2) / diagonal
     placement = FirstPlacement()
     if size > 0 and not (SIZE_RANGE[0] <= size <= SIZE_RANGE[1] and off <= MIDDLE_OFF):
-        note = (f"Align First (Auto): the armature was {size:.2g} of the meshes' size, its middle {off:.2g} of their "
-                f"size from theirs; it was ")
+        note = (f"Align First (Auto): the armature was {size:.2f} times the meshes' size, its middle {off:.2f} of "
+                f"their size from theirs; it was ")
         placement = None if up is None else stood_on_floor(joints, vertices, up)
         if placement is not None:
             placement.note = note + "scaled to their height and stood on their floor first"

@@ -131,7 +131,7 @@ def test_a_metarig_added_where_rigify_puts_it_is_placed_first_by_auto(empty_scen
     options = addon.core.options.FitOptions
     entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], options())
     auto = error()
-    assert any(w.startswith("Align First (Auto): the armature was 0.34 of the meshes' size") and
+    assert any(w.startswith("Align First (Auto): the armature was 0.34 times the meshes' size") and
                w.endswith("it was scaled to their height and stood on their floor first") for w in entry["warnings"])
     bpy.data.objects.remove(metarig)
     bpy.ops.object.armature_basic_human_metarig_add()  # the same metarig where Rigify puts it, again

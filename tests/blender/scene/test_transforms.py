@@ -134,3 +134,22 @@ def test_objects_parented_to_a_bone_stay_where_they_are(empty_scene, addon):
     assert moved > 0.01  # the bones did move
     assert np.abs(np.array(prop.matrix_world) - np.array(before)).max() < 1e-5
     assert prop.parent_bone == hand and prop.matrix_basis == basis  # its parent inverse took the change
+
+
+def test_a_mesh_parented_to_an_empty_is_bound_where_it_is_and_the_report_says_so(empty_scene, addon):
+    """Bind parents the meshes to the armature: one held by an empty (an imported hierarchy's) loses that parent,
+    which the report names; the mesh stays where it is in the world."""
+    def under_an_empty(armature, meshes):
+        holder = bpy.data.objects.new("Holder", None)
+        bpy.context.scene.collection.objects.link(holder)
+        holder.location = (0.5, 0, 0)
+        bpy.context.view_layer.update()
+        world = meshes[0].matrix_world.copy()
+        meshes[0].parent = holder
+        meshes[0].matrix_world = world
+        bpy.context.view_layer.update()
+
+    _, _, _, warnings = fitted(addon, under_an_empty)
+    assert any(w.startswith("mesh '") and "was parented to 'Holder': Bind parented it to '" in w for w in warnings)
+    _, _, _, warnings = fitted(addon, lambda armature, meshes: None)
+    assert not any("Bind parented it" in w for w in warnings)

@@ -131,8 +131,10 @@ bool all_at_one_point(const std::vector<Bone>& bones) {
   throw std::invalid_argument(
       "no bone to fit: need deform bones with fit set and non-zero length; of " + std::to_string(bones.size()) +
       " bones, " + std::to_string(not_deform) + " are not deform bones, " + std::to_string(left_out) +
-      " are left out of the fit and " + std::to_string(too_short) + " have (nearly) zero length, " +
-      (all_at_one_point(bones) ? std::string("all their ends at one point") : shorter_than(tol)));
+      " are left out of the fit and " + std::to_string(too_short) + " have (nearly) zero length" +
+      (too_short == 0              ? std::string()
+       : all_at_one_point(bones) ? std::string(", all their ends at one point")
+                                 : ", " + shorter_than(tol)));
 }
 
 int nearest_fitted_ancestor(int bone, const std::vector<int>& parents, const std::vector<bool>& fitted) {

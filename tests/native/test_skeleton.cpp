@@ -18,6 +18,7 @@
 namespace graphcvt {
 namespace {
 
+using ::testing::EndsWith;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -220,7 +221,14 @@ TEST(skeleton_to_graph, fitted_bones_without_fitted_ancestor_hang_from_the_neare
 TEST(skeleton_to_graph, nothing_to_fit_throws) {
   std::vector<Bone> bones = connected_chain();
   for (Bone& b : bones) b.deform = false;
-  EXPECT_THAT([&] { skeleton_to_graph(bones); }, rejected_with("no bone to fit"));
+  // The length's bound is named only where some bone is that short.
+  EXPECT_THAT([&] { skeleton_to_graph(bones); },
+              ThrowsMessage<std::invalid_argument>(
+                  EndsWith("no bone to fit: need deform bones with fit set and non-zero length; of 3 bones, 3 are "
+                           "not deform bones, 0 are left out of the fit and 0 have (nearly) zero length")));
+  bones[0].deform = true;
+  bones[0].tail = bones[0].head;
+  EXPECT_THAT([&] { skeleton_to_graph(bones); }, rejected_with("1 have (nearly) zero length, shorter than"));
 }
 
 // A way to spoil the connected chain, and what the message must then say.

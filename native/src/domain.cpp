@@ -71,7 +71,7 @@ std::string stray_vertex_note(const Points& V, const Triangles& T) {
   std::vector<double> sorted = distances;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double typical = sorted[sorted.size() / 2];
-  if (!(*farthest > 1000 * typical && typical > 0)) return "";
+  if (!(*farthest > 1000 * typical)) return "";  // (most may coincide to rounding beside a vertex at 1e30)
   return "; vertex " + std::to_string(used[farthest - distances.begin()]) +
          " lies over 1000 times as far from the middle of the others as most of them: a stray vertex?";
 }

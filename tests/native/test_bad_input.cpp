@@ -74,6 +74,10 @@ TEST(bad_input, mesh_without_volume) {
   stray.V(7, 0) = 1e30;
   EXPECT_THAT(fit_error(stray, c.X, c.E), HasSubstr("; vertex 7 lies over 1000 times as far from the middle of the "
                                                     "others as most of them: a stray vertex?"));
+  // Far along every axis (Blender's Armature modifier, in float, spread 1e30 into 1e20 and 1e21 across): the
+  // others then coincide to rounding in the fit's units, and the note had asked them to lie apart.
+  stray.V.row(7) << 1e30, 1e20, 1e21;
+  EXPECT_THAT(fit_error(stray, c.X, c.E), HasSubstr("; vertex 7 lies over 1000 times as far"));
 }
 
 TEST(bad_input, non_finite_coordinates) {

@@ -125,6 +125,26 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
     result.group_names.push_back(bones[b].name);
   }
   for (const Bone& bone : bones) result.names.push_back(bone.name);
+  // A bone on another's two ends shares that bone's segment (the graph has one per pair of joints): its group stays
+  // empty, which the caller would otherwise find only in the weights.
+  std::vector<bool> has_segment(bones.size(), false);
+  for (Eigen::Index e = 0; e < result.graph.segments.rows(); ++e)
+    if (!result.graph.segment_is_link[e]) has_segment[result.graph.segment_bone[e]] = true;
+  for (int b : result.graph.fitted_bones) {
+    if (has_segment[b]) continue;
+    const auto& g = result.graph;
+    const auto same_ends = [&](int c) {
+      return c != b && has_segment[c] &&
+             std::minmax(g.bone_head_joint[c], g.bone_tail_joint[c]) ==
+                 std::minmax(g.bone_head_joint[b], g.bone_tail_joint[b]);
+    };
+    const auto other = std::find_if(g.fitted_bones.begin(), g.fitted_bones.end(), same_ends);
+    result.fit.warnings.push_back(
+        "bone '" + bones[b].name + "' " +
+        (other != g.fitted_bones.end() ? "lies on bone '" + bones[*other].name + "' (the same two ends)"
+                                       : std::string("has its two ends at one joint")) +
+        ": it gets no vertices");
+  }
   result.vertex_labels.reserve(result.fit.vertex_labels.size());
   for (int segment : result.fit.vertex_labels)
     result.vertex_labels.push_back(group_of_bone[result.graph.segment_bone[segment]]);

@@ -311,6 +311,22 @@ def test_weights_only_weights_bones_far_beyond_where_cells_can_be_computed(slab)
         assert any("outside the mesh" in w for w in r["warnings"]), x
 
 
+def test_a_bone_on_another_bones_ends_is_named_since_it_gets_no_vertices(character):
+    """The graph has one segment per pair of joints: a copy of the Head on the Head's ends shares its segment, and
+    its group stayed empty without a word."""
+    mesh, rig = character
+    V, T = graphcvt.read_mesh(str(mesh))
+    joints = json.loads(rig.read_text())["joints"]
+    bones = [dict(name=j["name"], parent=None if j["parent"] is None else joints[j["parent"]]["name"],
+                  head=j["head"], tail=j["tail"], connected=j["use_connect"], deform=j["use_deform"]) for j in joints]
+    assert not any("lies on bone" in w for w in graphcvt.fit_bones(V, T, bones, move_joints=False)["warnings"])
+    head = next(b for b in bones if b["name"] == "Head")
+    r = graphcvt.fit_bones(V, T, bones + [dict(head, name="Head.copy")], move_joints=False)
+    assert "bone 'Head.copy' lies on bone 'Head' (the same two ends): it gets no vertices" in r["warnings"]
+    k = r["bone_names"].index("Head.copy")
+    assert not (r["vertex_weight_groups"] == k).any()
+
+
 def test_faces_across_tells_a_rig_turned_a_quarter_from_one_turned_a_half(character):
     """The bundled human's rig faces as its mesh does; turned a quarter about z its left-right axis is the mesh's
     front-back one (Align First would turn it back), turned a half it is along the mesh's own again."""

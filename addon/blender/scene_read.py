@@ -71,6 +71,17 @@ SCALE_AND_PLACE_CHANNELS = ("location", "scale", "delta_location", "delta_scale"
                             "delta_rotation_quaternion")
 
 
+def action_curves(animation):
+    """The F-curves of the action that animates the object: Action.fcurves up to Blender 4.5, the assigned slot's
+    channel bag from 5.0 (slotted actions, where Action.fcurves is gone)."""
+    curves = getattr(animation.action, "fcurves", None)
+    if curves is not None:
+        return list(curves)
+    from bpy_extras import anim_utils
+    bag = anim_utils.action_get_channelbag_for_slot(animation.action, getattr(animation, "action_slot", None))
+    return [] if bag is None else list(bag.fcurves)
+
+
 def moved_off_its_keys(obj, frame):
     """The transform channels that the object's action keys but that now hold other values: it was moved since it
     was keyed, and Blender puts it back at the keys when it next evaluates the animation, which the fit's Edit Mode
@@ -79,7 +90,7 @@ def moved_off_its_keys(obj, frame):
     if animation is None or animation.action is None or len(animation.nla_tracks) > 0:
         return []
     moved = set()
-    for curve in animation.action.fcurves:
+    for curve in action_curves(animation):
         path = curve.data_path
         reads = path in SCALE_AND_PLACE_CHANNELS or obj.rotation_mode in ROTATION_CHANNELS.get(path, ())
         if curve.mute or not reads or curve.array_index >= len(getattr(obj, path)):

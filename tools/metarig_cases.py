@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Rigify's basic human metarig fitted into every human of shared/data with the add-on, scored against the
 artist's joints (docs/accuracy.md, "Metarig cases"): the add-on's main job, measured. With --quadruped, Rigify's
-basic quadruped metarig into the farm animals, scored on their legs' joints (blender_scene.quadruped_joint_map).
+basic quadruped metarig into the farm animals, scored on their legs' joints (blender_scene.quadruped_joint_map);
+with --full, Rigify's full human metarig (fingers, palms and face too).
 
     blender --background --factory-startup --python tools/metarig_cases.py -- [--build-dir build] [--data DIR]
-            [--quadruped] [--set OPTION=VALUE ...] [--as-added] [--pictures DIR] [--json OUT.json] [NAME ...]
+            [--quadruped | --full] [--set OPTION=VALUE ...] [--as-added] [--pictures DIR] [--json OUT.json] [NAME ...]
 
 Per character (every one whose rig has shoulders, elbows, wrists, hips, knees, ankles, a neck and a head under
 either naming the data uses): the mesh from NAME.obj, the metarig turned to face the way the artist's rig does (its
@@ -14,7 +15,9 @@ add-on's pipeline with core.options.FitOptions (its defaults, changed by --set: 
 align=ON), which on a metarig fit every bone but the heel pivots. J = mean distance of the 14
 joints (both sides' shoulder, elbow, wrist, hip, knee, ankle; the neck's base and the head's) to the artist's, in %
 of the mesh's bbox diagonal, before and after the fit. --json writes each character's joints' distances and
-offsets (fitted minus the artist's, world x, y, z, in % of the diagonal)."""
+offsets (fitted minus the artist's, world x, y, z, in % of the diagonal). Each arm's elbow and each leg's knee must
+bend as the metarig's does, for Rigify's IK bends them that way: the limbs whose fitted bend points against the
+metarig's are named and counted."""
 import json
 import math
 import pathlib
@@ -42,6 +45,8 @@ def parse_arguments():
                         help="leave the metarig where Rigify adds it (the origin, its own size), only turned")
     parser.add_argument("--quadruped", action="store_true",
                         help="Rigify's basic quadruped metarig into the farm animals, scored on their legs")
+    parser.add_argument("--full", action="store_true",
+                        help="Rigify's full human metarig (fingers, palms, face) instead of the basic one")
     return parse_after_dashes(parser)
 
 
@@ -60,7 +65,33 @@ def option_values(settings, FitOptions):
 
 # Per template: the operator that adds its metarig, and its joints against an artist's rig (None: not comparable).
 TEMPLATES = {"human": ("armature_basic_human_metarig_add", bs.metarig_joint_map),
+             "full human": ("armature_human_metarig_add", bs.metarig_joint_map),
              "quadruped": ("armature_basic_quadruped_metarig_add", bs.quadruped_joint_map)}
+
+# Rigify's limbs whose middle joint must bend as the metarig's does (its IK bends them that way): the first bone of
+# each, whose child ends the two-bone chain.
+LIMBS = ("upper_arm.L", "upper_arm.R", "thigh.L", "thigh.R")
+
+
+def bends(metarig):
+    """Per limb of LIMBS in the metarig, the middle joint's offset from the line through the chain's two ends."""
+    ends = bs.world_ends(metarig)
+    offsets = {}
+    for bone in LIMBS:
+        child = next((b.name for b in metarig.data.bones[bone].children if b.use_connect), None) \
+            if bone in metarig.data.bones else None
+        if child is None:
+            continue
+        head, middle, end = ends[bone][0], ends[bone][1], ends[child][1]
+        line = (end - head) / np.linalg.norm(end - head)
+        offsets[bone] = (middle - head) - line * ((middle - head) @ line)
+    return offsets
+
+
+def inverted_bends(start, fitted):
+    """The limbs whose fitted bend points against the metarig's own (turned with the limb: its offset's component
+    along the start's, both taken perpendicular to the fitted limb, is negative)."""
+    return [bone for bone in fitted if bone in start and float(start[bone] @ fitted[bone]) < 0]
 
 
 def left_direction(pairs, artist):
@@ -115,7 +146,7 @@ def main():
     options = FitOptions(**option_values(arguments.set, FitOptions))  # on a metarig: its bones only
     addon_utils.enable("rigify", default_set=True)
     names = arguments.names or sorted(p.stem for p in arguments.data.glob("*.obj"))
-    template = "quadruped" if arguments.quadruped else "human"
+    template = "quadruped" if arguments.quadruped else "full human" if arguments.full else "human"
     rows = []
     for name in names:
         joints = json.loads((arguments.data / f"{name}.json").read_text())["joints"]
@@ -128,6 +159,7 @@ def main():
         diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
         metarig, body = scene(V, T, left_direction(pairs, artist)[:2], arguments.as_added, template)
         start = float(np.mean(list(joint_errors(metarig, pairs, artist, diagonal).values())))
+        start_bends = bends(metarig)
         began = time.monotonic()
         try:
             entry, line = addon.blender.pipeline.fit(bpy.context, metarig, [body], options)
@@ -139,8 +171,9 @@ def main():
         end = float(np.mean(list(errors.values())))
         offsets = {bone: [float(c) for c in offset]
                    for bone, offset in joint_offsets(metarig, pairs, artist, diagonal).items()}
+        inverted = inverted_bends(start_bends, bends(metarig))
         rows.append({"character": name, "start_J": start, "J": end, "joints": errors, "offsets": offsets,
-                     "seconds": seconds, "error": error})
+                     "inverted_bends": inverted, "seconds": seconds, "error": error})
         if arguments.pictures:
             arguments.pictures.mkdir(parents=True, exist_ok=True)
             demo.picture(arguments.pictures / f"{name}.png", body, metarig,
@@ -148,15 +181,18 @@ def main():
                          {bone: (np.array(by_name[bone]["head"]), np.array(by_name[bone]["tail"]))
                           for bone, _ in pairs.values()})
         worst = ", ".join(f"{bone} {errors[bone]:.1f}" for bone in sorted(errors, key=errors.get)[-3:])
-        print(f"{name[-55:]:55s} {start:6.2f} -> {end:6.2f}  {seconds:5.1f}s  worst {worst}  ({line})", flush=True)
+        bent = f"  bent against the metarig: {', '.join(inverted)}" if inverted else ""
+        print(f"{name[-55:]:55s} {start:6.2f} -> {end:6.2f}  {seconds:5.1f}s  worst {worst}{bent}  ({line})",
+              flush=True)
     J = [r["J"] for r in rows]
     print(f"options: {json.dumps({k: v for k, v in vars(options).items()})}")
     within = np.mean([d < 5 for r in rows for d in r["joints"].values()])
-    kind = "humans" if template == "human" else "quadrupeds"
+    kind = "quadrupeds" if template == "quadruped" else "humans"
     closer = sum(r["J"] < r["start_J"] for r in rows)
     print(f"{len(rows)} {kind}: mean J {np.mean([r['start_J'] for r in rows]):.2f}% -> {np.mean(J):.2f}%, median "
           f"{np.median(J):.2f}%, J5 {100 * within:.1f}%, closer than the start {closer}, failures "
-          f"{sum(r['error'] is not None for r in rows)}, seconds {sum(r['seconds'] for r in rows):.1f}")
+          f"{sum(r['error'] is not None for r in rows)}, seconds {sum(r['seconds'] for r in rows):.1f}, limbs bent "
+          f"against the metarig {sum(len(r['inverted_bends']) for r in rows)}")
     if arguments.json:
         arguments.json.write_text(json.dumps(rows, indent=2))
 

@@ -15,6 +15,7 @@ from ..core.errors import FitError
 from ..core.fit_job import FitJob
 from ..core.groups import check_shared_data, group_members
 from ..core.leg_tops import legs_up, meshes_stand, thigh_heads
+from ..core.limb_bends import kept_bends, limb_chains
 from ..core.metarig import arm_bases, leg_bases, metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
@@ -199,7 +200,14 @@ def finish(context, prepared, job):
     @return (report entry, status line)
     @throws FitError; the scene is then as it was"""
     result = dict(engine_result(job), fixed_bones=[bone["name"] for bone in prepared.engine_bones if bone["fixed"]])
+    bent = []
+    if prepared.options.move_bones and prepared.bones.is_metarig():
+        start = {bone["name"]: (bone["head"], bone["tail"]) for bone in prepared.engine_bones}
+        result["bones"], bent = kept_bends(start, result["bones"], limb_chains(prepared.bones))
     entry = apply(context, prepared, result)
+    if bent:
+        entry["warnings"].append(f"Rigify metarig: bent at the middle joint the way the metarig bends (Rigify's IK "
+                                 f"bends them that way): {', '.join(bent)}")
     return entry, summary_line(result, len(prepared.meshes), prepared.options.move_bones)
 
 

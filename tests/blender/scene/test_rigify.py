@@ -479,6 +479,35 @@ def test_rigifys_full_human_metarig_has_its_wrists_moved_and_its_fingers_kept_in
     assert (bs.winding_numbers(np.array([ends[name][1] for name in fingers]), V, T) > 0.5).all()
 
 
+def test_rigifys_full_human_metarig_bends_its_elbows_and_knees_as_it_did(empty_scene, addon):
+    """Rigify's IK bends a limb the way its metarig bends it. The full metarig's palms and fingers turned its hands
+    into the mesh's, the arm chains turned with them, and its elbows ended bent forward (their IK bent the arms
+    backward): each limb's middle joint now lies 2% of the limb's length or more off its line, the metarig's way
+    (turned with the limb), and the report says so."""
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN, add_metarig="armature_human_metarig_add")
+
+    def bends():
+        ends = bs.world_ends(metarig)
+        found = {}
+        for first, child in (("upper_arm.L", "forearm.L"), ("upper_arm.R", "forearm.R"), ("thigh.L", "shin.L"),
+                             ("thigh.R", "shin.R")):
+            found[first] = addon.core.limb_bends.bend(ends[first][0], ends[first][1], ends[child][1])
+            found[first] += (np.linalg.norm(ends[child][1] - ends[first][0]),)
+        return found
+
+    before = bends()
+    bs.select([body, metarig], metarig)
+    entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], addon.core.options.FitOptions())
+    assert any(w.startswith("Rigify metarig: bent at the middle joint the way the metarig bends") and "upper_arm.L"
+               in w for w in entry["warnings"])
+    for limb, (offset, line, length) in bends().items():
+        was, was_line, _ = before[limb]
+        way = addon.core.limb_bends.turned(was, was_line, line)
+        way = way - line * (way @ line)
+        # (at least 2% along the bend the pipeline starts from, after the wrists' rule lengthened the forearms)
+        assert offset @ way / np.linalg.norm(way) >= 0.015 * length, limb
+
+
 def test_a_metarig_lying_over_a_standing_character_keeps_its_legs(empty_scene, addon):
     """The metarig turned onto its back over the standing bundled human (squashed legs): its up runs through the
     character's depth, so the legs' rule is not applied (along that up it had stretched the legs across the body),

@@ -26,6 +26,7 @@ add_library(graphcvt SHARED
   src/fit.cpp
   src/vertex_labels.cpp
   src/surface_heat.cpp
+  src/far_pieces.cpp
   src/joint_caps.cpp
   src/attached_pieces.cpp
   src/mirrored_weights.cpp

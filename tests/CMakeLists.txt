@@ -17,6 +17,7 @@ add_executable(graphcvt_tests
   native/test_fixed_bones.cpp
   native/test_surface_heat.cpp
   native/test_mirror_symmetry.cpp
+  native/test_far_pieces.cpp
   native/test_facing.cpp
   native/test_joint_caps.cpp
   native/test_attached_pieces.cpp

@@ -13,6 +13,7 @@
 #include "graphcvt/centring_fit.h"
 #include "graphcvt/domain.h"
 #include "graphcvt/energy.h"
+#include "graphcvt/far_pieces.h"
 #include "graphcvt/graph.h"
 #include "graphcvt/joint_parametrisation.h"
 #include "graphcvt/mirror_symmetry.h"
@@ -69,6 +70,21 @@ void check_options(const FitOptions& options, Eigen::Index joint_count) {
   for (int j : options.fixed_joints)
     require(j >= 0 && j < joint_count,
             "fixed joint " + std::to_string(j) + " out of range [0, " + std::to_string(joint_count) + ")");
+}
+
+// A fit sizes everything by the mesh's box: pieces far from the rest of it, which make that box many times the
+// character's, are refused by where they are (far_pieces.h).
+void refuse_far_pieces(const Points& V, const Triangles& T) {
+  const std::optional<FarPieces> far = far_pieces(V, T);
+  if (!far) return;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "%d %s of the mesh (%d triangles, %.2g%% of its area) %s far from the rest, the largest around "
+                "(%.4g, %.4g, %.4g): the fit sizes everything by the mesh's bounding box, which they make %.3g times "
+                "as large; delete them, or leave them out of the fit",
+                far->pieces, far->pieces == 1 ? "piece" : "pieces", far->triangles, 100 * far->area_share,
+                far->pieces == 1 ? "lies" : "lie", far->around.x(), far->around.y(), far->around.z(), far->box_growth);
+  throw std::invalid_argument(text);
 }
 
 // The similarity that brings the mesh's bbox to centre 0 and diagonal 1, where the paper's tolerances hold.
@@ -291,6 +307,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   validate_soup(V, T);
   const auto [lo, hi] = soup_bounding_box(V, T);
   if (!((hi - lo).norm() > 0)) throw std::invalid_argument("mesh encloses no volume: all its vertices coincide");
+  if (options.move_joints || options.align) refuse_far_pieces(V, T);
   const Normalisation units{0.5 * (lo + hi), 1.0 / (hi - lo).norm()};
   const Points unit_V = units.apply(V);
   const Domain domain = prepare_domain(unit_V, T, options.method == ClipMethod::fast);

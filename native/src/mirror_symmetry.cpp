@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 #include "graphcvt/domain.h"
@@ -57,25 +58,48 @@ std::optional<MirrorPlane> mirror_plane(const Points& V, const Triangles& T, dou
 std::optional<MirrorPlane> mirror_plane(const std::function<bool(const Vec3&)>& near_surface, const Points& V,
                                         const Triangles& T, double min_share, int probes) {
   if (V.rows() == 0 || T.rows() == 0) return std::nullopt;
+  // The probes are vertices of triangles spread by area (met at even steps of the summed lumped areas |t|/3), as
+  // the planes' second offset is the area centroid: a small piece dense in vertices, or far off, says little of the
+  // surface's symmetry. Probed by vertex count, a copy of the bundled human at a hundredth of its size beside it held
+  // half of the probes and switched Mirror off, and Facing then took the human's front-back plane for its
+  // left-right one and turned its rig a quarter. Vertices, not points inside triangles: where two mirror images are
+  // triangulated apart (a non-planar quad split along either diagonal) a triangle's centroid is off the other's
+  // surface, and a low-poly bird had lost its plane so. (Loose vertices, in no face, have no area.)
+  std::vector<double> lumped(V.rows(), 0.0);
+  Vec3 moment = Vec3::Zero();
+  double area = 0;
+  for (Eigen::Index t = 0; t < T.rows(); ++t) {
+    const Vec3 a = V.row(T(t, 0)), b = V.row(T(t, 1)), c = V.row(T(t, 2));
+    const double at = 0.5 * (b - a).cross(c - a).norm();
+    moment += at * (a + b + c) / 3;
+    area += at;
+    for (int k = 0; k < 3; ++k) lumped[T(t, k)] += at / 3;
+  }
+  if (!(area > 0)) return std::nullopt;
+  std::partial_sum(lumped.begin(), lumped.end(), lumped.begin());
+  const int count = std::max(1, probes);
+  std::vector<Vec3> probe_points;
+  probe_points.reserve(count);
+  for (int k = 0; k < count; ++k) {
+    const double at = (k + 0.5) / count * lumped.back();
+    const Eigen::Index i = std::min<Eigen::Index>(
+        V.rows() - 1, std::lower_bound(lumped.begin(), lumped.end(), at) - lumped.begin());
+    probe_points.push_back(V.row(i).transpose());
+  }
+  // Two planes per axis: through the bbox centre, and through the area centroid (which a small piece far off
+  // hardly moves).
   const auto [lo, hi] = soup_bounding_box(V, T);
-  // The probes are vertices of triangles, as the box is: loose vertices (in no face) say nothing of the surface's
-  // symmetry, and counted they switched Mirror off for a symmetric mesh and moved its bones.
-  std::vector<bool> in_face(V.rows(), false);
-  for (Eigen::Index t = 0; t < T.rows(); ++t)
-    for (int c = 0; c < 3; ++c) in_face[T(t, c)] = true;
-  std::vector<Eigen::Index> face_vertices;
-  for (Eigen::Index i = 0; i < V.rows(); ++i)
-    if (in_face[i]) face_vertices.push_back(i);
-  const std::size_t stride = std::max<std::size_t>(1, face_vertices.size() / std::max(1, probes));
+  const Vec3 centroid = moment / area;
   std::optional<MirrorPlane> best;
   double best_share = 0;
   for (int axis = 0; axis < 3; ++axis) {
-    const MirrorPlane plane{axis, 0.5 * (lo[axis] + hi[axis])};
-    int probed = 0, matched = 0;
-    for (std::size_t k = 0; k < face_vertices.size(); k += stride, ++probed)
-      matched += near_surface(plane.mirrored(V.row(face_vertices[k])));
-    const double share = static_cast<double>(matched) / probed;
-    if (share >= min_share && share > best_share) best_share = share, best = plane;  // ties: the earlier axis
+    for (const double offset : {0.5 * (lo[axis] + hi[axis]), centroid[axis]}) {
+      const MirrorPlane plane{axis, offset};
+      int matched = 0;
+      for (const Vec3& p : probe_points) matched += near_surface(plane.mirrored(p));
+      const double share = static_cast<double>(matched) / count;
+      if (share >= min_share && share > best_share) best_share = share, best = plane;  // ties: the earlier one
+    }
   }
   return best;
 }

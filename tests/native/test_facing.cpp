@@ -103,10 +103,21 @@ TEST(facing, a_template_facing_across_the_mesh_is_turned_to_point_its_toes_where
   }
 }
 
+// The blocky character with its left arm 1.4% of the diagonal lower than the right and its left leg and foot 0.9%
+// further forward: probed by area, 13% of its surface has no image within 0.5% of the diagonal, 1% none within 2%.
+// (Probed by vertices, the arm and a small leaf on the head had been enough; by area they are too small a share.)
+Mesh posed_a_little_off() {
+  Mesh mesh = box(Vec3(-0.3, -0.4, 1), Vec3(0.3, 0.4, 2));
+  for (const double side : {-1.0, 1.0}) {
+    const double forward = side > 0 ? 0.03 : 0;
+    mesh = merged(mesh, block(-0.1 + forward, 0.1 + forward, 0.1 * side, 0.3 * side, 0.1, 1));  // a leg
+    mesh = merged(mesh, block(-0.1 + forward, 0.4 + forward, 0.1 * side, 0.3 * side, 0, 0.1));  // its foot
+  }
+  return with_arms(mesh, 0.05);
+}
+
 TEST(facing, a_character_posed_a_little_off_its_symmetry_still_turns_the_template) {
-  // The left arm 1.4% of the diagonal lower than the right, and a leaf on the head's left: 1 in 8 vertices has no
-  // image within 0.5% of the diagonal, all within 2%.
-  const Mesh mesh = merged(blocky_character(+1, 0.05), block(-0.05, 0.05, 0.2, 0.35, 2, 2.05));
+  const Mesh mesh = posed_a_little_off();
   const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
   ASSERT_FALSE(mirror_plane(mesh.V, mesh.T, 0.005 * diagonal));  // Mirror sees no plane
   const BoneFitResult fit = fit_bones(mesh.V, mesh.T, template_facing_minus_y(), aligned_centring());

@@ -64,6 +64,19 @@ TEST(mirror_symmetry, loose_vertices_do_not_hide_the_plane) {
   EXPECT_NEAR(plane->offset, 0, 1e-12);
 }
 
+// A small piece dense in vertices, off the plane (a buckle, a prop), held most of the vertex probes and switched
+// Mirror off; probed by area it is a small share of the surface, and the plane through the area centroid is found.
+TEST(mirror_symmetry, a_small_dense_piece_off_the_plane_does_not_hide_it) {
+  const Mesh y = y_solid(2, 0.4);
+  const Mesh buckle = tessellated_box(Vec3(0.3, 0.3, 0.2), Vec3(0.32, 0.32, 0.22), 12);
+  ASSERT_GT(buckle.V.rows(), y.V.rows());
+  const Mesh both = merged(y, buckle);
+  const auto plane = mirror_plane(both.V, both.T, 0.005 * 2);
+  ASSERT_TRUE(plane);
+  EXPECT_EQ(plane->axis, 0);
+  EXPECT_LT(std::abs(plane->offset), 1e-3);
+}
+
 // A T: a vertical spine 0-1-2 on the plane x = 0 and two arms 1-3, 1-4, every joint a little off.
 Points t_joints() {
   Points X(5, 3);

@@ -25,10 +25,10 @@ struct MirrorPlane {
   }
 };
 
-// The plane through the soup's bbox centre, normal to a coordinate axis, that maps the soup onto itself: the one
-// with the largest share of (up to `probes`, evenly chosen) vertices whose mirror image lies within `tolerance` of
-// a triangle, if that share is at least `min_share`
-// (on a tie, the earlier axis: x first, as Blender mirrors).
+// The plane normal to a coordinate axis, through the soup's bbox centre or its area centroid, that maps the soup
+// onto itself: the one with the largest share of `probes` vertices of triangles (spread by area) whose mirror image
+// lies within `tolerance` of a triangle, if that share is at least `min_share` (on a tie, the earlier axis: x first,
+// as Blender mirrors; and the bbox centre).
 std::optional<MirrorPlane> mirror_plane(const Points& V, const Triangles& T, double tolerance, double min_share = 0.9,
                                         int probes = 2000);
 // The same with the test "within `tolerance` of a triangle" given, from a tree already built on the soup.

@@ -213,7 +213,9 @@ def main(argv):
         except Exception as error:
             raise RuntimeError(f"armature '{armature.name}': {pipeline.describe_error(error)}") from error
         print(f"batch.py: {armature.name}: {line}")
-        for warning in entry["warnings"]:  # what the operator reports as warnings (also in --report)
+        for note in entry["notes"]:  # as the operator reports them (also in --report)
+            print(f"batch.py: {armature.name}: note: {' '.join(note.split())}")
+        for warning in entry["warnings"]:
             print(f"batch.py: {armature.name}: warning: {' '.join(warning.split())}", file=sys.stderr)
         entries.append(entry)
     report = None if arguments.report is None else opened_report(arguments.report)

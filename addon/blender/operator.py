@@ -47,7 +47,7 @@ tessellation of the bones), and give each mesh vertex to the bone that fits it""
         except Exception as error:
             self.report({'ERROR'}, pipeline.describe_error(error))
             return {'CANCELLED'}
-        return self._succeeded(entry["warnings"], line)
+        return self._succeeded(entry, line)
 
     def invoke(self, context, event):
         if bpy.app.background:
@@ -115,10 +115,14 @@ tessellation of the bones), and give each mesh vertex to the bone that fits it""
         except Exception as error:
             return self._fail(context, error)
         self._guard.restore(context)
-        return self._succeeded(entry["warnings"], line)
+        return self._succeeded(entry, line)
 
-    def _succeeded(self, warnings, line):
-        for warning in warnings:
+    def _succeeded(self, entry, line):
+        # What the add-on chose or did is information; what the user should look at is a warning: a metarig's
+        # every fit had shown its by-design notes (no groups, not bound, heel pivots) as warnings.
+        for note in entry["notes"]:
+            self.report({'INFO'}, note)
+        for warning in entry["warnings"]:
             self.report({'WARNING'}, warning)
         self.report({'INFO'}, line)
         return {'FINISHED'}

@@ -38,7 +38,8 @@ class PreparedFit:
     engine_bones: list
     soup: Soup
     align: bool  # Align First, as chosen (core.auto_align; engine_bones are already placed as it chose)
-    notes: list  # warnings about the options and the bones left out, before the engine's own
+    notes: list  # what was chosen or done for the user (Auto's choices, the metarig's rules, the bones left out)
+    warnings: list  # what the user should look at (a mesh kept bound to another armature, one taken from its parent)
 
     def job(self):
         arguments = {"V": self.soup.V, "T": self.soup.T, "bones": self.engine_bones,
@@ -116,9 +117,9 @@ def prepare(context, armature, meshes, options):
         # (bones kept where they are, Selected Bones' others, are not stretched either)
         engine_bones, proportion_notes = to_proportions(engine_bones, bones, soup)
         notes += proportion_notes
-    notes += other_armature_notes(armature, meshes) + reparent_notes(armature, meshes) if options.bind else []
+    warnings = other_armature_notes(armature, meshes) + reparent_notes(armature, meshes) if options.bind else []
     return PreparedFit(armature=armature, meshes=list(meshes), options=options, bones=bones,
-                       engine_bones=engine_bones, soup=soup, align=placement.align, notes=notes)
+                       engine_bones=engine_bones, soup=soup, align=placement.align, notes=notes, warnings=warnings)
 
 
 def engine_result(job):
@@ -190,7 +191,8 @@ def apply(context, prepared, result):
         raise FitError(f"writing the fit failed, the scene was put back: {describe_error(error)}") from error
     entry = report_entry(result, prepared.armature.name, [obj.name for obj in prepared.meshes],
                          len(prepared.soup.V), len(prepared.soup.T))
-    entry["warnings"][:0] = prepared.notes + locked + ([empty] if empty else [])
+    entry["notes"][:0] = prepared.notes
+    entry["warnings"][:0] = prepared.warnings + locked + ([empty] if empty else [])
     return entry
 
 
@@ -206,7 +208,7 @@ def finish(context, prepared, job):
         result["bones"], bent = kept_bends(start, result["bones"], limb_chains(prepared.bones))
     entry = apply(context, prepared, result)
     if bent:
-        entry["warnings"].append(f"Rigify metarig: bent at the middle joint the way the metarig bends (Rigify's IK "
+        entry["notes"].append(f"Rigify metarig: bent at the middle joint the way the metarig bends (Rigify's IK "
                                  f"bends them that way): {', '.join(bent)}")
     return entry, summary_line(result, len(prepared.meshes), prepared.options.move_bones)
 

@@ -56,5 +56,6 @@ def report_entry(result, armature_name, mesh_names, vertex_count, triangle_count
         "seconds": float(result["seconds"]),
         "volume": float(result["volume"]),
         "flipped": bool(result["flipped"]),
-        "warnings": list(result["warnings"]),
+        "notes": [],  # what the add-on chose or did for the user (the pipeline adds them)
+        "warnings": list(result["warnings"]),  # what the user should look at
     }

@@ -95,13 +95,15 @@ def test_batch_holds_the_pose_of_a_rig_its_meshes_are_weighted_to(chick_file, tm
     report = tmp_path / "report.json"
     completed = run_batch(SOURCE_BATCH, blend, "--armature", "Armature", *arguments, "--report", report)
     assert completed.returncode == 0, completed.stderr
-    warnings = json.loads(report.read_text())["armatures"][0]["warnings"]
+    entry = json.loads(report.read_text())["armatures"][0]
     said = "the meshes are bound and weighted to 'Armature'"
-    assert any(w.startswith(f"Keep Pose (Auto): {said}") for w in warnings) == auto
-    assert any(w.startswith(f"Align First (Auto): {said}") for w in warnings) == held
-    # the same warnings on stderr, one line each, as the operator reports them
-    printed = [line for line in completed.stderr.splitlines() if line.startswith("batch.py: Armature: warning: ")]
-    assert printed == [f"batch.py: Armature: warning: {' '.join(w.split())}" for w in warnings]
+    assert any(n.startswith(f"Keep Pose (Auto): {said}") for n in entry["notes"]) == auto
+    assert any(n.startswith(f"Align First (Auto): {said}") for n in entry["notes"]) == held
+    # the same notes on stdout and warnings on stderr, one line each, as the operator reports them
+    notes = [line for line in completed.stdout.splitlines() if line.startswith("batch.py: Armature: note: ")]
+    assert notes == [f"batch.py: Armature: note: {' '.join(n.split())}" for n in entry["notes"]]
+    warnings = [line for line in completed.stderr.splitlines() if line.startswith("batch.py: Armature: warning: ")]
+    assert warnings == [f"batch.py: Armature: warning: {' '.join(w.split())}" for w in entry["warnings"]]
 
 
 @pytest.mark.parametrize("arguments, message", [

@@ -21,7 +21,7 @@ def test_the_demo_fits_generates_weights_and_binds(tmp_path):
     report = json.loads((out / "report.json").read_text())
     assert report["rig"] == "metarig" and report["generated_rig"] == "rig"
     assert len(report["fit"]["fitted_bones"]) == 27 and report["fit"]["iterations"] > 0
-    assert any(w.startswith("not fitted, Rigify's heel pivots") for w in report["fit"]["warnings"])
+    assert any(w.startswith("not fitted, Rigify's heel pivots") for w in report["fit"]["notes"])
     assert report["weights"]["iterations"] == 0 and len(report["weights"]["fitted_bones"]) == 35
     assert (out / "fitted.png").stat().st_size > 0 and (out / "weights.png").stat().st_size > 0
 

@@ -106,8 +106,8 @@ def test_the_defaults_hold_and_align_a_rig_the_meshes_are_weighted_to(name, empt
         return entry, ends, bs.mean_joint_error(ends, reference) / diagonal
 
     entry, ends, auto = fitted({})
-    assert any(w.startswith("Keep Pose (Auto): the meshes are bound and weighted to") for w in entry["warnings"])
-    assert any(w.startswith("Align First (Auto): the meshes are bound and weighted to") for w in entry["warnings"])
+    assert any(w.startswith("Keep Pose (Auto): the meshes are bound and weighted to") for w in entry["notes"])
+    assert any(w.startswith("Align First (Auto): the meshes are bound and weighted to") for w in entry["notes"])
     _, held_ends, _ = fitted(dict(keep_pose="ON", align="ON"))
     assert all(np.array_equal(ends[bone][k], held_ends[bone][k]) for bone in ends for k in (0, 1))
     _, _, turned = fitted(dict(keep_pose="OFF"))
@@ -115,7 +115,8 @@ def test_the_defaults_hold_and_align_a_rig_the_meshes_are_weighted_to(name, empt
     assert auto < 0.6 * turned and auto < 0.025
     for template in (dict(groups=False), dict(copy=True)):
         entry, _, _ = fitted({}, **template)
-        assert not any(w.startswith(("Keep Pose", "Align First")) and "weighted to" in w for w in entry["warnings"])
+        assert not any(w.startswith(("Keep Pose", "Align First")) and "weighted to" in w
+                       for w in entry["notes"] + entry["warnings"])
 
 
 @pytest.mark.parametrize("groups", [True, False])
@@ -171,7 +172,7 @@ def test_a_helper_weighted_by_a_trace_is_not_fitted(empty_scene, addon):
     entry, _ = addon.blender.pipeline.fit(bpy.context, armature, meshes,
                                           addon.core.options.FitOptions(keep_pose="ON"))
     assert "floor_root" not in entry["fitted_bones"] and len(entry["fitted_bones"]) > 5
-    assert any("floor_root" in warning and "less than one vertex" in warning for warning in entry["warnings"])
+    assert any("floor_root" in note and "less than one vertex" in note for note in entry["notes"])
 
 
 def loose_pieces(obj):

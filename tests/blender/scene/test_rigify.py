@@ -132,7 +132,7 @@ def test_a_metarig_added_where_rigify_puts_it_is_placed_first_by_auto(empty_scen
     entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], options())
     auto = error()
     assert any(w.startswith("Align First (Auto): the armature was 0.34 times the meshes' size") and
-               w.endswith("it was scaled to their height and stood on their floor first") for w in entry["warnings"])
+               w.endswith("it was scaled to their height and stood on their floor first") for w in entry["notes"])
     bpy.data.objects.remove(metarig)
     bpy.ops.object.armature_basic_human_metarig_add()  # the same metarig where Rigify puts it, again
     metarig = bpy.context.active_object
@@ -340,7 +340,7 @@ def test_a_quadruped_metarig_is_aligned_first_and_its_legs_come_to_the_artists(e
     entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], addon.core.options.FitOptions())
     after = error()
     print(f"quadruped metarig legs: {100 * before:.2f}% -> {100 * after:.2f}% of the diagonal")
-    assert any("quadruped metarig" in warning for warning in entry["warnings"]), entry["warnings"]
+    assert any("quadruped metarig" in note for note in entry["notes"]), entry["notes"]
     assert after < 0.85 * before
 
 
@@ -499,7 +499,7 @@ def test_rigifys_full_human_metarig_bends_its_elbows_and_knees_as_it_did(empty_s
     bs.select([body, metarig], metarig)
     entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], addon.core.options.FitOptions())
     assert any(w.startswith("Rigify metarig: bent at the middle joint the way the metarig bends") and "upper_arm.L"
-               in w for w in entry["warnings"])
+               in w for w in entry["notes"])
     for limb, (offset, line, length) in bends().items():
         was, was_line, _ = before[limb]
         way = addon.core.limb_bends.turned(was, was_line, line)

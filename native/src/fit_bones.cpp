@@ -1,6 +1,7 @@
 #include "graphcvt/fit_bones.h"
 
 #include <algorithm>
+#include <chrono>
 #include <optional>
 #include <unordered_map>
 
@@ -68,6 +69,12 @@ bool faces_across(const Points& V, const Triangles& T, const std::vector<Bone>& 
 
 BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<Bone>& bones, const FitOptions& options,
                         const SkeletonOptions& skeleton_options) {
+  const auto started = std::chrono::steady_clock::now();
+  // The wall time of all of it (both turns of a rig Facing cannot tell, the groups), not of the fit alone: at 1.9M
+  // triangles the fit's own had said 5.8 s of 10.9 s.
+  const auto time_it = [&](BoneFitResult& done) {
+    done.fit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
   validate_bones(bones);
   validate_soup(V, T);  // before Align First's facing reads it
   BoneFitResult result;
@@ -190,7 +197,10 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
     if (cap_owner[i] >= 0) give_wholly(i, cap_owner[i]);
 
   // A piece attached to another's surface (attached_pieces.h) goes wholly to the group of the surface under it.
-  if (result.fit.cancelled) return result;  // no segmentation to take labels from
+  if (result.fit.cancelled) {  // no segmentation to take labels from
+    time_it(result);
+    return result;
+  }
   Segments labelling(static_cast<Eigen::Index>(result.graph.segments.rows()), 2);
   Eigen::Index n = 0;
   for (Eigen::Index e = 0; e < result.graph.segments.rows(); ++e)
@@ -230,6 +240,7 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   }
   if (plane && mirror_weights(V, T, *plane, mates, by_group))
     for (Eigen::Index i = 0; i < by_group.segment.rows(); ++i) result.vertex_labels[i] = by_group.segment(i, 0);
+  time_it(result);
   return result;
 }
 

@@ -5,7 +5,7 @@ basic quadruped metarig into the farm animals, scored on their legs' joints (ble
 with --full, Rigify's full human metarig (fingers, palms and face too).
 
     blender --background --factory-startup --python tools/metarig_cases.py -- [--build-dir build] [--data DIR]
-            [--quadruped | --full] [--set OPTION=VALUE ...] [--as-added] [--pictures DIR] [--json OUT.json] [NAME ...]
+            [--quadruped | --full] [--across] [--set OPTION=VALUE ...] [--as-added] [--pictures DIR] [--json OUT.json] [NAME ...]
 
 Per character (every one whose rig has shoulders, elbows, wrists, hips, knees, ankles, a neck and a head under
 either naming the data uses): the mesh from NAME.obj, the metarig turned to face the way the artist's rig does (its
@@ -45,6 +45,8 @@ def parse_arguments():
                         help="leave the metarig where Rigify adds it (the origin, its own size), only turned")
     parser.add_argument("--quadruped", action="store_true",
                         help="Rigify's basic quadruped metarig into the farm animals, scored on their legs")
+    parser.add_argument("--across", action="store_true",
+                        help="the metarig turned a quarter more, facing across the character (Align First turns it)")
     parser.add_argument("--full", action="store_true",
                         help="Rigify's full human metarig (fingers, palms, face) instead of the basic one")
     return parse_after_dashes(parser)
@@ -74,7 +76,8 @@ LIMBS = ("upper_arm.L", "upper_arm.R", "thigh.L", "thigh.R")
 
 
 def bends(metarig):
-    """Per limb of LIMBS in the metarig, the middle joint's offset from the line through the chain's two ends."""
+    """Per limb of LIMBS in the metarig, the middle joint's offset from the line through the chain's two ends, and the
+    line's unit direction."""
     ends = bs.world_ends(metarig)
     offsets = {}
     for bone in LIMBS:
@@ -84,14 +87,31 @@ def bends(metarig):
             continue
         head, middle, end = ends[bone][0], ends[bone][1], ends[child][1]
         line = (end - head) / np.linalg.norm(end - head)
-        offsets[bone] = (middle - head) - line * ((middle - head) @ line)
+        offsets[bone] = ((middle - head) - line * ((middle - head) @ line), line)
     return offsets
 
 
-def inverted_bends(start, fitted):
-    """The limbs whose fitted bend points against the metarig's own (turned with the limb: its offset's component
-    along the start's, both taken perpendicular to the fitted limb, is negative)."""
-    return [bone for bone in fitted if bone in start and float(start[bone] @ fitted[bone]) < 0]
+def inverted_bends(start, fitted, turned, start_left, fitted_left):
+    """The limbs whose fitted bend points against the metarig's own, turned with the rig (by the smallest turn from
+    its left-right direction before the fit to the one after: Facing may turn it a quarter) and then with the limb
+    (`turned`, as core.limb_bends turns it: by the smallest turn from the limb's line, so turned, to its line
+    after)."""
+    inverted = []
+    for bone, (offset, line) in fitted.items():
+        if bone not in start:
+            continue
+        bend, was_line = (turned(v, start_left, fitted_left) for v in start[bone])
+        if float(turned(bend, was_line, line) @ offset) < 0:
+            inverted.append(bone)
+    return inverted
+
+
+def left_right(metarig):
+    """The unit direction from the right upper arm's head to the left's, horizontal."""
+    ends = bs.world_ends(metarig)
+    left = ends["upper_arm.L"][0] - ends["upper_arm.R"][0]
+    left[2] = 0
+    return left / np.linalg.norm(left)
 
 
 def left_direction(pairs, artist):
@@ -100,7 +120,7 @@ def left_direction(pairs, artist):
     return artist[pairs[(bone, end)]] - artist[pairs[(bone[:-2] + ".R", end)]]
 
 
-def scene(V, T, left_direction, as_added=False, template="human"):
+def scene(V, T, left_direction, as_added=False, template="human", across=False):
     """The mesh and the metarig facing so that its left side is along `left_direction` (x, y), scaled to the
     mesh's height, on its floor at its bbox's middle (as_added: at the origin at its own size, as Rigify adds it)."""
     bpy.ops.wm.read_homefile(use_empty=True)
@@ -110,7 +130,8 @@ def scene(V, T, left_direction, as_added=False, template="human"):
     bpy.context.scene.collection.objects.link(body)
     getattr(bpy.ops.object, TEMPLATES[template][0])()
     metarig = bpy.context.active_object
-    metarig.rotation_euler = (0, 0, math.atan2(left_direction[1], left_direction[0]))  # its left is along +x
+    # its left along the artist's (its own left is +x); across: a quarter more, counter-clockwise
+    metarig.rotation_euler = (0, 0, math.atan2(left_direction[1], left_direction[0]) + (math.pi / 2 if across else 0))
     if not as_added:
         rig_low, rig_high = bs.bbox(np.array([end for pair in bs.world_ends(metarig).values() for end in pair]))
         low, high = bs.bbox(V)
@@ -157,9 +178,9 @@ def main():
         artist = {(bone, end): np.array(by_name[bone][end]) for bone, end in pairs.values()}
         V, T = graphcvt.read_mesh(str(arguments.data / f"{name}.obj"))
         diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
-        metarig, body = scene(V, T, left_direction(pairs, artist)[:2], arguments.as_added, template)
+        metarig, body = scene(V, T, left_direction(pairs, artist)[:2], arguments.as_added, template, arguments.across)
         start = float(np.mean(list(joint_errors(metarig, pairs, artist, diagonal).values())))
-        start_bends = bends(metarig)
+        start_bends, start_left = bends(metarig), left_right(metarig) if template != "quadruped" else None
         began = time.monotonic()
         try:
             entry, line = addon.blender.pipeline.fit(bpy.context, metarig, [body], options)
@@ -171,7 +192,8 @@ def main():
         end = float(np.mean(list(errors.values())))
         offsets = {bone: [float(c) for c in offset]
                    for bone, offset in joint_offsets(metarig, pairs, artist, diagonal).items()}
-        inverted = inverted_bends(start_bends, bends(metarig))
+        inverted = [] if start_left is None else inverted_bends(start_bends, bends(metarig), addon.core.limb_bends.turned,
+                                                                start_left, left_right(metarig))
         rows.append({"character": name, "start_J": start, "J": end, "joints": errors, "offsets": offsets,
                      "inverted_bends": inverted, "seconds": seconds, "error": error})
         if arguments.pictures:

@@ -9,7 +9,7 @@ import numpy as np
 
 from .. import engine
 from ..core.arm_tops import arms_to_shoulders
-from ..core.auto_align import first_placement
+from ..core.auto_align import FirstPlacement, first_placement, stood_on_floor
 from ..core.bones import ArmatureBones
 from ..core.errors import FitError
 from ..core.fit_job import FitJob
@@ -45,6 +45,25 @@ class PreparedFit:
         arguments = {"V": self.soup.V, "T": self.soup.T, "bones": self.engine_bones,
                      **self.options.engine_arguments(), "align": self.align}
         return FitJob(engine.fit_bones, arguments)
+
+
+def placed_bones_by(placement, engine_bones):
+    """The bones placed as core.auto_align's FirstPlacement places them."""
+    return [dict(bone, head=placement.placed(bone["head"]), tail=placement.placed(bone["tail"]))
+            for bone in engine_bones]
+
+
+def turned_first(soup, engine_bones, options):
+    """The bones as the engine's Facing and Align First alone leave them: a metarig that faces across the meshes,
+    turned a quarter (the way its toes point where the feet point) and moved into them as a whole. The proportions'
+    rules read the meshes along the metarig's own axes: unturned, the Zombie's crotch was looked for between the
+    metarig's legs, through one of its own, and its thighs' heads were lowered 1.4 units below its crotch."""
+    result = engine.load().fit_bones(V=soup.V, T=soup.T, bones=engine_bones, move_joints=False, align=True,
+                                     segmentation="cells", **{key: value for key, value
+                                                              in options.engine_arguments().items()
+                                                              if key not in ("move_joints", "segmentation")})
+    return [dict(bone, head=list(result["bones"][bone["name"]][0]), tail=list(result["bones"][bone["name"]][1]))
+            for bone in engine_bones]
 
 
 def to_proportions(engine_bones, bones, soup):
@@ -86,8 +105,7 @@ def prepare(context, armature, meshes, options):
            for end in ("head", "tail")]
 
     def placed_bones(placement):
-        return [dict(bone, head=placement.placed(bone["head"]), tail=placement.placed(bone["tail"]))
-                for bone in engine_bones]
+        return placed_bones_by(placement, engine_bones)
 
     def faces_across(placement):
         try:
@@ -115,6 +133,13 @@ def prepare(context, armature, meshes, options):
         notes.append(align_note)
     if options.move_bones and bones.is_metarig() and not any(bone["fixed"] for bone in engine_bones):
         # (bones kept where they are, Selected Bones' others, are not stretched either)
+        if placement.align and faces_across(FirstPlacement()):  # as they now stand, placed already
+            engine_bones = turned_first(soup, engine_bones, options)
+            again = None if up is None or options.align != "AUTO" else stood_on_floor(
+                np.array([bone[end] for bone in engine_bones if bone["fit"] and bone["deform"]
+                          for end in ("head", "tail")]), soup.face_vertices(), up)
+            if again is not None:  # Auto's choice for a metarig that faces the meshes' way, now that it does
+                engine_bones, placement.align = placed_bones_by(again, engine_bones), False
         engine_bones, proportion_notes = to_proportions(engine_bones, bones, soup)
         notes += proportion_notes
     warnings = other_armature_notes(armature, meshes) + reparent_notes(armature, meshes) if options.bind else []

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Rigify's basic human metarig fitted into a bundled human, then generated."""
 
+import json
 import types
 
 import addon_utils
@@ -190,6 +191,38 @@ def test_align_first_turns_a_metarig_that_faces_across_the_body(empty_scene, ali
     points = np.array([end for name in fitted for end in ends[name]])
     outside = [name for name, w in zip(fitted, bs.winding_numbers(points, V, T).reshape(-1, 2)) if (w < 0.5).any()]
     assert not outside, f"bone ends outside the mesh: {outside}"
+
+
+def test_a_metarig_facing_across_is_turned_before_its_proportions_are_read(empty_scene, addon):
+    """The bundled human and its own rig turned a quarter about Z to face +X; the metarig, as human_with_metarig
+    stands it, faces -Y. The engine now turns it first (Facing and Align First alone), Auto stands it on the floor
+    again, and the proportions' rules and the fit go on as for a metarig facing the body's way: the 14 joints end
+    within 2.5% of the diagonal of the artist's, as facing it (1.9%). The rules had read the mesh along the
+    metarig's own axes before the turn, and Align First had moved it through the fit: 2.9% (the 33 humans facing
+    across: 6.36% -> 2.70%, against 2.63% facing their way; docs/accuracy.md)."""
+    armature, meshes = bs.import_fbx(bs.BUNDLED_HUMAN)
+    artist_ends = bs.world_ends(armature)
+    for obj in [armature, *meshes]:
+        bpy.data.objects.remove(obj)
+    pairs = bs.metarig_joint_map(set(artist_ends))
+    metarig, body = bs.human_with_metarig(bs.BUNDLED_HUMAN)
+    low, high = bs.bbox(bs.world_vertices([body])[0])
+    centre = (low + high) / 2
+    turn = mathutils.Matrix.Translation(centre) @ mathutils.Matrix.Rotation(np.pi / 2, 4, 'Z') @ \
+        mathutils.Matrix.Translation(-centre)
+    body.matrix_world = turn @ body.matrix_world
+    bpy.context.view_layer.update()
+    turned = np.array(turn)
+    artist = {name: [turned[:3, :3] @ end + turned[:3, 3] for end in ends] for name, ends in artist_ends.items()}
+    bs.select([body, metarig], metarig)
+    entry, _ = addon.blender.pipeline.fit(bpy.context, metarig, [body], addon.core.options.FitOptions())
+    assert any("it was turned and moved into them as a whole first" in note for note in entry["notes"])
+    ends = bs.world_ends(metarig)
+    index = {"head": 0, "tail": 1}
+    error = np.mean([np.linalg.norm(ends[bone][index[end]] - artist[theirs][index[their_end]])
+                     for (bone, end), (theirs, their_end) in pairs.items()]) / np.linalg.norm(high - low)
+    print(f"metarig facing across: {100 * error:.2f}% of the diagonal")
+    assert error < 0.025
 
 
 def test_a_metarig_in_one_click_then_its_generated_rig_weighted(empty_scene):

@@ -33,9 +33,9 @@ def summary_line(result, mesh_count, moved=True):
     if not moved:
         return (f"Weighted {meshes} to {counted(len(result['bone_names']), 'bone')} (bones kept where they are): "
                 f"{result['seconds']:.2f} s")
-    return (f"Fitted {counted(len(moved_bones(result)), 'bone')} into {meshes}: "
-            f"{len(result['samples'])} samples, {result['iterations']} iterations, "
-            f"energy {result['energy']:.4g}, {result['seconds']:.2f} s")
+    # (the energy, which says nothing to a rigger, is in the report entry)
+    return (f"Fitted {counted(len(moved_bones(result)), 'bone')} into {meshes} in {result['seconds']:.2f} s "
+            f"({len(result['samples'])} samples, {result['iterations']} iterations)")
 
 
 def report_entry(result, armature_name, mesh_names, vertex_count, triangle_count):

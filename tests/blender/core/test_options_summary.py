@@ -30,7 +30,7 @@ RESULT = {"bone_names": ["a", "b"], "samples": np.zeros((37, 3)), "iterations": 
 
 def test_status_line_names_bones_samples_iterations_energy_seconds():
     assert summary.summary_line(RESULT, 1) == \
-        "Fitted 2 bones into 1 mesh: 37 samples, 12 iterations, energy 0.01235, 1.50 s"
+        "Fitted 2 bones into 1 mesh in 1.50 s (37 samples, 12 iterations)"
     assert "into 3 meshes" in summary.summary_line(RESULT, 3)
     assert summary.summary_line(RESULT, 2, moved=False) == \
         "Weighted 2 meshes to 2 bones (bones kept where they are): 1.50 s"
@@ -44,7 +44,7 @@ def test_report_entry_is_plain_json():
 
 def test_one_bone_is_not_bones():
     one = dict(RESULT, bone_names=["a"])
-    assert summary.summary_line(one, 1).startswith("Fitted 1 bone into 1 mesh: ")
+    assert summary.summary_line(one, 1).startswith("Fitted 1 bone into 1 mesh in ")
     assert summary.summary_line(one, 1, moved=False).startswith("Weighted 1 mesh to 1 bone (")
 
 

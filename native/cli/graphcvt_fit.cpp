@@ -119,6 +119,11 @@ Arguments parse_arguments(int argc, char** argv) {
       positional.push_back(flag);
   }
   if (positional.size() != 2) throw UsageError("expected MESH and SKELETON.json");
+  try {  // a value out of its range is a usage error too, found before any file is read
+    graphcvt::check_fit_options(args.options);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
   args.mesh = positional[0];
   args.skeleton = positional[1];
   return args;

@@ -44,32 +44,11 @@ double escape_reach(const Points& start) {
 }
 
 void check_options(const FitOptions& options, Eigen::Index joint_count) {
-  auto require = [](bool ok, const std::string& message) {
-    if (!ok) throw std::invalid_argument(message);
-  };
-  require(std::isfinite(options.gamma) && options.gamma >= 0, "gamma must be finite and non-negative");
-  require(std::isfinite(options.shape_weight) && options.shape_weight >= 0,
-          "shape_weight must be finite and non-negative");
-  require(std::isfinite(options.axial_weight) && options.axial_weight >= 0 && options.axial_weight <= 1,
-          "axial_weight must be in [0, 1]");
-  require(std::isfinite(options.local_scale) && options.local_scale >= 0 && options.local_scale <= 1,
-          "local_scale must be in [0, 1]");
-  require(std::isfinite(options.pose_weight) && options.pose_weight >= 0,
-          "pose_weight must be finite and non-negative");
-  require(std::isfinite(options.damping) && options.damping > 0, "damping must be finite and positive");
-  require(std::isfinite(options.cell_reach) && options.cell_reach >= 0, "cell_reach must be finite and non-negative");
-  require(options.local_iterations >= 1, "local_iterations must be at least 1");
-  require(std::isfinite(options.move_tolerance) && options.move_tolerance >= 0,
-          "move_tolerance must be finite and non-negative");
-  require(std::isfinite(options.h), "h must be finite");
-  require(options.h > 0 || (std::isfinite(options.h_fraction) && options.h_fraction > 0),
-          "h_fraction must be finite and positive");
-  require(options.max_iterations >= 1, "max_iterations must be at least 1");
-  require(options.max_rounds >= 1, "max_rounds must be at least 1");
-  require(options.threads >= 0, "threads must be 0 (all cores) or positive");
+  check_fit_options(options);
   for (int j : options.fixed_joints)
-    require(j >= 0 && j < joint_count,
-            "fixed joint " + std::to_string(j) + " out of range [0, " + std::to_string(joint_count) + ")");
+    if (!(j >= 0 && j < joint_count))
+      throw std::invalid_argument("fixed joint " + std::to_string(j) + " out of range [0, " +
+                                  std::to_string(joint_count) + ")");
 }
 
 // A fit sizes everything by the mesh's box: pieces far from the rest of it, which make that box many times the
@@ -286,6 +265,32 @@ Segmentation segmentation_from_name(const std::string& name) {
   if (name == "heat") return Segmentation::heat;
   if (name == "cells") return Segmentation::cells;
   throw std::invalid_argument("unknown segmentation '" + name + "' (expected automatic, heat or cells)");
+}
+
+void check_fit_options(const FitOptions& options) {
+  auto require = [](bool ok, const std::string& message) {
+    if (!ok) throw std::invalid_argument(message);
+  };
+  require(std::isfinite(options.gamma) && options.gamma >= 0, "gamma must be finite and non-negative");
+  require(std::isfinite(options.shape_weight) && options.shape_weight >= 0,
+          "shape_weight must be finite and non-negative");
+  require(std::isfinite(options.axial_weight) && options.axial_weight >= 0 && options.axial_weight <= 1,
+          "axial_weight must be in [0, 1]");
+  require(std::isfinite(options.local_scale) && options.local_scale >= 0 && options.local_scale <= 1,
+          "local_scale must be in [0, 1]");
+  require(std::isfinite(options.pose_weight) && options.pose_weight >= 0,
+          "pose_weight must be finite and non-negative");
+  require(std::isfinite(options.damping) && options.damping > 0, "damping must be finite and positive");
+  require(std::isfinite(options.cell_reach) && options.cell_reach >= 0, "cell_reach must be finite and non-negative");
+  require(options.local_iterations >= 1, "local_iterations must be at least 1");
+  require(std::isfinite(options.move_tolerance) && options.move_tolerance >= 0,
+          "move_tolerance must be finite and non-negative");
+  require(std::isfinite(options.h), "h must be finite");
+  require(options.h > 0 || (std::isfinite(options.h_fraction) && options.h_fraction > 0),
+          "h_fraction must be finite and positive");
+  require(options.max_iterations >= 1, "max_iterations must be at least 1");
+  require(options.max_rounds >= 1, "max_rounds must be at least 1");
+  require(options.threads >= 0, "threads must be 0 (all cores) or positive");
 }
 
 FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const Segments& E,

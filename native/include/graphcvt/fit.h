@@ -104,6 +104,10 @@ struct FitResult {
   double seconds = 0;
 };
 
+// The options' own checks, those that need no mesh or graph (a caller can ask them first: the CLI's usage errors).
+// @throws std::invalid_argument naming the option
+void check_fit_options(const FitOptions& options);
+
 // @throws std::invalid_argument for bad input (naming the problem), std::runtime_error if the fit cannot proceed
 FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const Segments& E,
                     const FitOptions& options = {});

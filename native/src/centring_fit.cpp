@@ -129,9 +129,11 @@ std::vector<CellMoments> centring_cells(const Domain& domain, const FitOptions& 
 void move_joints_inside(const Domain& domain, const Segments& E, const Samples& samples, double h,
                         const FitOptions& options, const std::vector<bool>& is_fixed, Points& X) {
   const auto inside = [&](const Vec3& y) { return domain.tree->winding_number(domain.corners, y) != 0; };
+  std::vector<bool> on_a_segment(X.rows(), false);  // a joint no segment uses is no part of the rig: it stays
+  for (Eigen::Index e = 0; e < E.rows(); ++e) on_a_segment[E(e, 0)] = on_a_segment[E(e, 1)] = true;
   std::vector<int> outside;
   for (Eigen::Index j = 0; j < X.rows(); ++j)
-    if (!is_fixed[j] && !inside(X.row(j).transpose())) outside.push_back(static_cast<int>(j));
+    if (!is_fixed[j] && on_a_segment[j] && !inside(X.row(j).transpose())) outside.push_back(static_cast<int>(j));
   if (outside.empty()) return;
   const Points P = sample_positions(X, E, samples);
   const std::vector<CellMoments> cells = clipped_cells(domain, P, options.method, options.threads);

@@ -99,6 +99,15 @@ def test_fixed_joints_stay(slab, chain):
     np.testing.assert_array_equal(r.joints[0], X[0])
 
 
+def test_a_joint_no_segment_uses_stays_in_either_model(slab, chain):
+    """Outside the mesh, it had been moved inside by the centring fit's last step, as a bone's end is."""
+    V, T = slab
+    X, E = chain
+    X = np.vstack([X, [1.5, 0.5, 0.5]])
+    for model in ("paper", "centring"):
+        np.testing.assert_array_equal(graphcvt.fit(V, T, X, E, model=model).joints[3], X[3], err_msg=model)
+
+
 def test_progress_can_cancel_and_its_errors_propagate(slab, chain):
     V, T = slab
     X, E = chain

@@ -19,7 +19,7 @@ from ..core.limb_bends import kept_bends, limb_chains
 from ..core.metarig import arm_bases, leg_bases, metarig_options
 from ..core.options import FitOptions
 from ..core.soup import Soup, build_soup
-from ..core.summary import empty_groups_note, report_entry, summary_line
+from ..core.summary import empty_groups_note, report_entry, short_bones_note, summary_line
 from ..core.weighted_rig import weighted_rig_options
 from ..core.wrists import wrists_to_narrowing
 from .crotch import legs_to_crotch
@@ -232,6 +232,10 @@ def finish(context, prepared, job):
         start = {bone["name"]: (bone["head"], bone["tail"]) for bone in prepared.engine_bones}
         result["bones"], bent = kept_bends(start, result["bones"], limb_chains(prepared.bones))
     entry = apply(context, prepared, result)
+    if prepared.options.move_bones:
+        low, high = prepared.soup.face_vertices().min(axis=0), prepared.soup.face_vertices().max(axis=0)
+        short = short_bones_note(result, float(np.linalg.norm(high - low)))
+        entry["warnings"] += [short] if short else []
     if bent:
         entry["notes"].append(f"Rigify metarig: bent at the middle joint the way the metarig bends (Rigify's IK "
                                  f"bends them that way): {', '.join(bent)}")

@@ -28,6 +28,23 @@ def moved_bones(result):
     return [name for name in result["bone_names"] if name not in fixed]
 
 
+# A fitted bone shorter than this share of the meshes' size has (nearly) no part of them: Rigify's full metarig's
+# fingers in mitten hands ended 0.04% long, 4 to 40 of them per character (a Rigify review, session 17).
+SHORT_SHARE = 0.005
+
+
+def short_bones_note(result, diagonal, share=SHORT_SHARE):
+    """The report's note for the moved bones the fit left shorter than `share` of the meshes' bbox diagonal, or
+    None. @param diagonal the meshes' size"""
+    short = [name for name in moved_bones(result)
+             if sum((a - b) ** 2 for a, b in zip(*result["bones"][name])) ** 0.5 < share * diagonal]
+    if not short:
+        return None
+    listed = ", ".join(short[:6]) + (f" and {len(short) - 6} more" if len(short) > 6 else "")
+    return (f"{counted(len(short), 'bone')} ended shorter than {100 * share:g}% of the meshes' size ({listed}): the "
+            f"meshes may have no part for them (mitten hands have no fingers)")
+
+
 def summary_line(result, mesh_count, moved=True):
     meshes = f"{mesh_count} mesh{'es' if mesh_count != 1 else ''}"  # (not counted(): "meshs")
     if not moved:

@@ -57,3 +57,17 @@ def test_bones_whose_groups_hold_no_vertex_are_named():
     labels = np.array([0, 0, 1])  # hard weights: one label per vertex, weight 1
     assert summary.empty_groups_note(names, labels, np.ones(3)) == \
         "no vertex went to 2 bones, whose groups are empty: thumb, palm"
+
+
+def test_bones_the_fit_left_short_are_named():
+    result = dict(RESULT, bone_names=["arm", "finger", "thumb"], fixed_bones=["thumb"],
+                  bones={"arm": ([0, 0, 0], [0, 0, 1]), "finger": ([0, 0, 1], [0, 0, 1.004]),
+                         "thumb": ([0, 0, 1], [0, 0, 1.001])})
+    # (the thumb, kept where it was by Selected Bones, is none of the fit's doing)
+    assert summary.short_bones_note(result, 1.0) == ("1 bone ended shorter than 0.5% of the meshes' size (finger): "
+                                                     "the meshes may have no part for them (mitten hands have no "
+                                                     "fingers)")
+    assert summary.short_bones_note(result, 0.1) is None
+    many = dict(result, bone_names=[f"f{k}" for k in range(8)], fixed_bones=[],
+                bones={f"f{k}": ([0, 0, 0], [0, 0, 0.001]) for k in range(8)})
+    assert "(f0, f1, f2, f3, f4, f5 and 2 more)" in summary.short_bones_note(many, 1.0)

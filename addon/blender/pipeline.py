@@ -57,11 +57,15 @@ def turned_first(soup, engine_bones, options):
     """The bones as the engine's Facing and Align First alone leave them: a metarig that faces across the meshes,
     turned a quarter (the way its toes point where the feet point) and moved into them as a whole. The proportions'
     rules read the meshes along the metarig's own axes: unturned, the Zombie's crotch was looked for between the
-    metarig's legs, through one of its own, and its thighs' heads were lowered 1.4 units below its crotch."""
-    result = engine.load().fit_bones(V=soup.V, T=soup.T, bones=engine_bones, move_joints=False, align=True,
-                                     segmentation="cells", **{key: value for key, value
-                                                              in options.engine_arguments().items()
-                                                              if key not in ("move_joints", "segmentation")})
+    metarig's legs, through one of its own, and its thighs' heads were lowered 1.4 units below its crotch.
+    @throws FitError for what the engine refuses in the input"""
+    arguments = {key: value for key, value in options.engine_arguments().items()
+                 if key not in ("move_joints", "segmentation")}
+    try:
+        result = engine.load().fit_bones(V=soup.V, T=soup.T, bones=engine_bones, move_joints=False, align=True,
+                                         segmentation="cells", **arguments)
+    except ValueError as error:  # about the input, as the fit's own (engine_result)
+        raise FitError(f"cannot fit: {error}") from error
     return [dict(bone, head=list(result["bones"][bone["name"]][0]), tail=list(result["bones"][bone["name"]][1]))
             for bone in engine_bones]
 

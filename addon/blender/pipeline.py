@@ -234,7 +234,9 @@ def finish(context, prepared, job):
     bent = []
     if prepared.options.move_bones and prepared.bones.is_metarig():
         start = {bone["name"]: (bone["head"], bone["tail"]) for bone in prepared.engine_bones}
-        result["bones"], bent = kept_bends(start, result["bones"], limb_chains(prepared.bones))
+        fixed = {bone["name"] for bone in prepared.engine_bones if bone["fixed"]}  # (Selected Bones' others stay)
+        chains = [chain for chain in limb_chains(prepared.bones) if not fixed.intersection(chain)]
+        result["bones"], bent = kept_bends(start, result["bones"], chains)
     entry = apply(context, prepared, result)
     if prepared.options.move_bones:
         low, high = prepared.soup.face_vertices().min(axis=0), prepared.soup.face_vertices().max(axis=0)

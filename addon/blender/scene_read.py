@@ -7,6 +7,7 @@ from contextlib import contextmanager
 
 import bpy
 import numpy as np
+from bpy_extras import anim_utils
 
 from ..core.bones import ArmatureBones
 from ..core.errors import FitError
@@ -72,14 +73,14 @@ SCALE_AND_PLACE_CHANNELS = ("location", "scale", "delta_location", "delta_scale"
 
 
 def action_curves(animation):
-    """The F-curves of the action that animates the object: Action.fcurves up to Blender 4.5, the assigned slot's
-    channel bag from 5.0 (slotted actions, where Action.fcurves is gone)."""
-    curves = getattr(animation.action, "fcurves", None)
-    if curves is not None:
-        return list(curves)
-    from bpy_extras import anim_utils
-    bag = anim_utils.action_get_channelbag_for_slot(animation.action, getattr(animation, "action_slot", None))
-    return [] if bag is None else list(bag.fcurves)
+    """The F-curves of the action slot that animates the object: its channel bag in slotted actions (Blender 4.4+,
+    where an action can animate several objects and Action.fcurves holds only its first slot's, and is gone from
+    5.0), else Action.fcurves."""
+    slot = getattr(animation, "action_slot", None)
+    if slot is not None and hasattr(anim_utils, "action_get_channelbag_for_slot"):
+        bag = anim_utils.action_get_channelbag_for_slot(animation.action, slot)
+        return [] if bag is None else list(bag.fcurves)
+    return list(getattr(animation.action, "fcurves", ()))
 
 
 def moved_off_its_keys(obj, frame):

@@ -8,12 +8,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "graphcvt/fit_bones.h"
 #include "graphcvt/mesh_io.h"
@@ -129,12 +132,21 @@ Arguments parse_arguments(int argc, char** argv) {
   return args;
 }
 
-// Before the fit: an output that cannot be written is found then, not after a long fit. Opened to append, an
-// existing file keeps its contents (a fit that fails loses nothing); one made by the check is removed.
+// Before the fit: an output that cannot be written is found then, not after a long fit. Asked of the file system
+// (access), nothing is made or removed: a check that opened the file to see had removed an existing write-only one,
+// and made a dangling link's target.
 void check_writable(const std::string& path) {
-  const bool existed = std::ifstream(path).good();
-  if (!std::ofstream(path, std::ios::app)) throw std::runtime_error("cannot write '" + path + "'");
-  if (!existed) std::remove(path.c_str());
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path file(path);
+  bool writable;
+  if (fs::exists(file, error)) {
+    writable = !fs::is_directory(file, error) && access(path.c_str(), W_OK) == 0;
+  } else {
+    const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+    writable = fs::is_directory(folder, error) && access(folder.c_str(), W_OK | X_OK) == 0;
+  }
+  if (!writable) throw std::runtime_error("cannot write '" + path + "'");
 }
 
 }  // namespace

@@ -312,7 +312,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
   validate_soup(V, T);
   const auto [lo, hi] = soup_bounding_box(V, T);
   if (!((hi - lo).norm() > 0)) throw std::invalid_argument("mesh encloses no volume: all its vertices coincide");
-  if (options.move_joints || options.align) refuse_far_pieces(V, T);
+  if (options.move_joints || (options.align && options.fixed_joints.empty())) refuse_far_pieces(V, T);
   const Normalisation units{0.5 * (lo + hi), 1.0 / (hi - lo).norm()};
   const Points unit_V = units.apply(V);
   const Domain domain = prepare_domain(unit_V, T, options.method == ClipMethod::fast);
@@ -391,6 +391,7 @@ FitResult fit_graph(const Points& V, const Triangles& T, const Points& X, const 
       if (collapsed < 0) {
         joints = symmetric;
         result.mirror_axis = plane->axis;
+        result.mirror_offset = plane->offset / units.scale + units.centre[plane->axis];
       } else {
         result.warnings.push_back("not made symmetric: segment " + std::to_string(collapsed) +
                                   " would collapse onto the mirror plane");

@@ -220,22 +220,21 @@ BoneFitResult fit_bones(const Points& V, const Triangles& T, const std::vector<B
   for (int b : result.graph.fitted_bones) group_bones[group_of_bone[b]] = result.head_tail[b];
   const auto [lo, hi] = soup_bounding_box(V, T);
   const double diagonal = (hi - lo).norm();
-  const auto through_the_middle = [&](int axis) { return MirrorPlane{axis, 0.5 * (lo[axis] + hi[axis])}; };
   const auto all_mated = [](const std::vector<int>& mates) {
     return std::none_of(mates.begin(), mates.end(), [](int mate) { return mate < 0; });
   };
   std::optional<MirrorPlane> plane;
   std::vector<int> mates;
   if (result.fit.mirror_axis >= 0) {
-    plane = through_the_middle(result.fit.mirror_axis);
+    // The plane the joints were made symmetric about: it may pass through the soup's area centroid, not its bbox
+    // middle (mirror_plane), and across the middle the weights had found no mates and were left unmirrored.
+    plane = MirrorPlane{result.fit.mirror_axis, result.fit.mirror_offset};
     mates = group_mates(result.group_names, group_bones, *plane, 0.02 * diagonal);
   } else if (options.mirror && !joints_moved) {
-    for (int axis = 0; axis < 3 && !plane; ++axis) {
-      mates = group_mates(result.group_names, group_bones, through_the_middle(axis), 0.001 * diagonal);
-      if (!all_mated(mates)) continue;
-      const std::optional<MirrorPlane> mesh_plane = mirror_plane(V, T, 0.005 * diagonal);
-      if (!mesh_plane || mesh_plane->axis != axis) break;
-      plane = mesh_plane;
+    const std::optional<MirrorPlane> mesh_plane = mirror_plane(V, T, 0.005 * diagonal);
+    if (mesh_plane) {
+      mates = group_mates(result.group_names, group_bones, *mesh_plane, 0.001 * diagonal);
+      if (all_mated(mates)) plane = mesh_plane;
     }
   }
   if (plane && mirror_weights(V, T, *plane, mates, by_group))

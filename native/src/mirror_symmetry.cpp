@@ -8,6 +8,7 @@
 
 #include "graphcvt/domain.h"
 #include "graphcvt/surface_distance.h"
+#include "indexed_point_tree.h"
 
 namespace graphcvt {
 
@@ -44,6 +45,30 @@ bool equal_ignoring_case(const std::string& a, std::size_t at, const std::string
   for (std::size_t k = 0; k < word.size(); ++k)
     if (std::tolower(static_cast<unsigned char>(a[at + k])) != word[k]) return false;
   return true;
+}
+
+// A plane through the area centroid is where the surface's mirror images meet only to within what its asymmetric
+// parts shift that centroid (a small piece beside a character moved it 5e-4 of its size), and vertices matched
+// across it to 1e-5 of the diagonal (the mirrored weights) then found none: the offset is taken again as the
+// median midpoint of the probes and the vertices nearest their images, over the better-matched half of them.
+double midway(const MirrorPlane& plane, const std::vector<Vec3>& probes, const Points& V) {
+  std::vector<indexed_points::Point> points;
+  std::vector<int> index;
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    points.emplace_back(V(i, 0), V(i, 1), V(i, 2)), index.push_back(static_cast<int>(i));
+  const indexed_points::Tree tree = indexed_points::tree_of(points, index);
+  std::vector<std::pair<double, double>> apart_midpoint;  // (how far the image is from its vertex, their midpoint)
+  for (const Vec3& p : probes) {
+    const Vec3 image = plane.mirrored(p);
+    const indexed_points::NearestSearch search(tree, indexed_points::Point(image.x(), image.y(), image.z()), 1);
+    const int j = boost::get<1>(search.begin()->first);
+    apart_midpoint.emplace_back(search.begin()->second, 0.5 * (p[plane.axis] + V(j, plane.axis)));
+  }
+  std::sort(apart_midpoint.begin(), apart_midpoint.end());
+  std::vector<double> midpoints;
+  for (std::size_t k = 0; k < (apart_midpoint.size() + 1) / 2; ++k) midpoints.push_back(apart_midpoint[k].second);
+  std::nth_element(midpoints.begin(), midpoints.begin() + midpoints.size() / 2, midpoints.end());
+  return midpoints[midpoints.size() / 2];
 }
 
 }  // namespace
@@ -101,6 +126,7 @@ std::optional<MirrorPlane> mirror_plane(const std::function<bool(const Vec3&)>& 
       if (share >= min_share && share > best_share) best_share = share, best = plane;  // ties: the earlier one
     }
   }
+  if (best && best->offset != 0.5 * (lo[best->axis] + hi[best->axis])) best->offset = midway(*best, probe_points, V);
   return best;
 }
 

@@ -77,6 +77,19 @@ TEST(mirror_symmetry, a_small_dense_piece_off_the_plane_does_not_hide_it) {
   EXPECT_LT(std::abs(plane->offset), 1e-3);
 }
 
+// A speck beyond the solid moves its bbox middle: the plane is the one through the area centroid, which the speck
+// moves too, a little; taken again from the vertices matched across it, it is the solid's own, to rounding, as the
+// mirrored weights need (they match vertices to 1e-5 of the diagonal).
+TEST(mirror_symmetry, a_plane_through_the_area_centroid_is_taken_again_from_the_vertices) {
+  const Mesh y = y_solid(2, 0.4);
+  const double reach = y.V.col(0).maxCoeff();
+  const Mesh both = merged(y, box(Vec3(reach + 0.2, 0, 0.1), Vec3(reach + 0.22, 0.02, 0.12)));
+  const auto plane = mirror_plane(both.V, both.T, 0.005 * 2);
+  ASSERT_TRUE(plane);
+  EXPECT_EQ(plane->axis, 0);
+  EXPECT_LT(std::abs(plane->offset), 1e-9);
+}
+
 // A T: a vertical spine 0-1-2 on the plane x = 0 and two arms 1-3, 1-4, every joint a little off.
 Points t_joints() {
   Points X(5, 3);

@@ -131,6 +131,10 @@ def test_an_output_that_cannot_be_written_is_refused_before_the_fit(cli, charact
     assert kept.read_text() == "mine\n"
     one_line_error(run(cli, tmp_path / "nope.obj", character[1], "-o", tmp_path / "new.json"), "does not exist")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["file", "kept.json"]
+    link = tmp_path / "link.json"  # a dangling link: the check had made its target and removed the link
+    link.symlink_to(tmp_path / "target.json")
+    one_line_error(run(cli, tmp_path / "nope.obj", character[1], "-o", link), "does not exist")
+    assert link.is_symlink() and not (tmp_path / "target.json").exists()
 
 
 def usage_error(r, text):

@@ -99,6 +99,7 @@ struct FitResult {
   bool flipped = false;                       // the soup faced inward and was flipped
   int mirror_axis = -1;                       // the axis normal to the mirror plane the joints were made
                                               // symmetric about (FitOptions::mirror), -1 for none
+  double mirror_offset = 0;                   // and where that plane cuts it, in the caller's units
   bool cancelled = false;
   std::vector<std::string> warnings;
   double seconds = 0;
